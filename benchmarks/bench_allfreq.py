@@ -49,7 +49,10 @@ and against the ground truth, and the per-frame time (median of stable repeats, 
 average; the machine is shared; each route with BLAS on all threads and on one, the faster
 counted) side by side with the named baseline, the dense float32 product
 of the raw matrix through numpy/OpenBLAS in the same process.  Frames: ``Bundle.exit_radiance`` for
-SH (sphere), wavelet and H-matrix bundles; the per-cluster route on the stored ``cpca_*`` arrays for
+SH (sphere), wavelet (sphere) and H-matrix bundles; the bunny's wavelet frames are the real-time path,
+``Relighter(bundle, light_terms=...).frame`` (checked against ``Bundle.exit_radiance`` to 1e-5 of
+the frame's largest value; the one-shot ``exit_radiance`` is timed once beside it as
+``exit_radiance_once_ms``); the per-cluster route on the stored ``cpca_*`` arrays for
 PCA / CPCA (checked equal to ``Bundle.exit_radiance``); ``T_sh @ l_sh`` (float32 numpy) for the
 bunny's SH.  JSON: benchmarks/out/bench_allfreq.json; plots (benchmarks/out/, listed in the
 JSON's "plots"): allfreq_bytes.png, allfreq_ms.png (sphere), allfreq_bunny_bytes.png,
@@ -76,6 +79,7 @@ from benchlib import goal, load_avg, once, ratio, stable_time  # noqa: E402
 import prtkit  # noqa: E402
 from prtkit.envmap import equirect, project, project_cubemap_basis  # noqa: E402
 from prtkit.fileio import atomic_write_bytes  # noqa: E402
+from prtkit.relight import Relighter  # noqa: E402
 
 OUT = HERE / "out"
 DATA = HERE.parent.parent / "shared" / "data"
@@ -665,9 +669,19 @@ def bunny_part(quick: bool) -> dict:
         c = prtkit.compress(cube, method="wavelet", keep=keep)
         dt = time.perf_counter() - t0
         for lt in cfg["terms"]:
+            # the real-time path is the Relighter (the lighting's sparse terms chosen per frame, then the
+            # compiled sparse product); Bundle.exit_radiance, the one-shot reference, gives the errors and
+            # is timed once beside it (it re-validates and re-orders the stored coefficients per call)
+            rl = Relighter(c, light_terms=lt)
+            for k in imgs:
+                ref = c.exit_radiance(l_cube[k], light_terms=lt)
+                dev = float(np.abs(rl.frame(l_cube[k]) - ref).max() / max(float(np.abs(ref).max()), 1e-30))
+                assert dev < 1e-5, ("wavelet Relighter vs exit_radiance", keep, lt, k, dev)
             record("wavelet", {"keep": keep, "light_terms": lt if lt is not None else "all"}, transfer_bytes(c), dt,
                    lambda k: c.exit_radiance(l_cube[k], light_terms=lt),
-                   lambda k: c.exit_radiance(l_cube[k], light_terms=lt), "Bundle.exit_radiance")
+                   lambda k: rl.frame(l_cube[k]), "Relighter.frame (checked against Bundle.exit_radiance to 1e-5)")
+            for k in imgs:
+                rows[k][-1]["exit_radiance_once_ms"] = once(lambda: c.exit_radiance(l_cube[k], light_terms=lt))["s"] * 1e3
         del c
     for tol in cfg["tol"]:
         t0 = time.perf_counter()
@@ -691,7 +705,7 @@ def bunny_part(quick: bool) -> dict:
     if w2:
         worst = max(w2, key=lambda r: r["ms"])
         goals.append(goal("bunny wavelet frame <= 15 ms (cubemap:32, keep 2 %, 200 lighting terms; the slower of "
-                          "the two lightings)", worst["ms"], "<=", 15.0, figure="Bundle.exit_radiance ms per frame",
+                          "the two lightings)", worst["ms"], "<=", 15.0, figure="Relighter.frame ms per frame",
                           note="issue 16 states this goal for RGB transfer (3 channels); this bake's shadowed "
                                "transfer has 1 channel (RGB lighting), so it is the lighter case - the RGB goal is "
                                "measured in bench_wavelet.json"))

@@ -14,11 +14,23 @@ traced by the same Embree build with nothing to skip.
 
 Figures, each the median of 3 interleaved runs (the machine is shared; load averages recorded):
 
-* ``shadow``: bakes without bounces (Embree occlusion queries; the masked route settles the solid
-  faces with one occlusion query and re-traces only the rays that reach the canopy);
+* ``shadow``: bakes without bounces.  The masked bake's occlusion rays take the **filter** route
+  (one Embree 4 occlusion query per ray, holes rejected inside the traversal by an occlusion filter:
+  :mod:`prtkit.baking.embree_filter`); the same masked bake through the **re-trace** route
+  (``prtkit.baking.alpha.ROUTE = "retrace"``: solid faces, cut-out faces, then layer by layer) is
+  timed beside it as ``retrace_s``;
 * ``bounce``: bakes with one bounce (closest-hit queries, re-traced past every hole).
+* ``queries``: the occlusion queries alone, on the rays of the masked shadow bake (captured from
+  it), best of 3 interleaved: the masked scene through the filter (1 and 2 threads) and through the
+  re-trace route; the opaque scene through embreex (what the opaque bake runs) and through the
+  filter route's own tracer with no filtered geometry (``same path``: the same ctypes/numba loop,
+  the same robust Embree scene, minus the filter).
 
-Goal (issue 23): masked bake / opaque bake <= 1.5 for each.  Writes ``benchmarks/out/bench_alpha.json``.
+Goal (issue 23): masked bake / opaque bake <= 1.5 for each.  The goal compares **bakes**, each as
+prtkit runs it (the opaque one through embreex): that is the cost a user sees.  The query figures
+say where it comes from: ``filter / opaque (same path)`` is the filter's own price (its callbacks
+and texture lookups), ``filter / opaque (embreex)`` the price against the shipped opaque tracer;
+both are reported as ratios.  Writes ``benchmarks/out/bench_alpha.json``.
 """
 
 from __future__ import annotations
@@ -118,6 +130,59 @@ def bake_seconds(path: Path, samples: int, bounces: int) -> float:
     return time.perf_counter() - t0
 
 
+def captured_rays(path: Path, samples: int):
+    """``(scene arrays, o, w, ids, seed)``: the occlusion rays of a shadow-only bake of ``path``."""
+    import prtkit
+    from prtkit.baking import alpha
+
+    got, real = [], alpha.occluded
+
+    def spy(scene, o, w, ids, seed, **kw):
+        got.append((scene, o.copy(), w.copy(), ids.copy(), seed))
+        return real(scene, o, w, ids, seed, **kw)
+
+    alpha.occluded = spy
+    try:
+        prtkit.bake(path, order=3, samples=samples, bounces=0, workers=1)
+    finally:
+        alpha.occluded = real
+    return (got[0][0], np.concatenate([g[1] for g in got]), np.concatenate([g[2] for g in got]),
+            np.concatenate([g[3] for g in got]), got[0][4])
+
+
+def query_case(masked: Path, samples: int) -> dict:
+    """Occlusion queries alone on the masked shadow bake's rays (see the module docstring)."""
+    from prtkit.baking import alpha, embree_filter, work
+
+    sc, o, w, ids, seed = captured_rays(masked, samples)
+    fs = alpha.filtered_scene(sc)
+    if fs is None:
+        return {"skipped": embree_filter.unavailable_reason()}
+    es = work.embree_scene(sc)                                      # all faces solid: the opaque scene
+    same = embree_filter.filtered_scene(sc.positions, sc.faces, np.zeros(len(sc.faces), bool))
+    fns = {"filter_s": lambda: fs.occluded(o, w, ids, seed, sc.materials, sc.uvs),
+           "filter_2_threads_s": lambda: fs.occluded(o, w, ids, seed, sc.materials, sc.uvs, threads=2),
+           "retrace_s": lambda: alpha.occluded_retrace(sc, o, w, ids, seed),
+           "opaque_embreex_s": lambda: es.run(o, w, query="OCCLUDED"),
+           "opaque_same_path_s": lambda: same.occluded(o, w, ids, seed, sc.materials, sc.uvs)}
+    a, b = fns["filter_s"](), fns["retrace_s"]()
+    res = {"rays": int(len(o)), "blocked_masked": float(np.mean(a == 0)),
+           "blocked_opaque": float(np.mean(fns["opaque_embreex_s"]() >= 0)),
+           "rays_differing_from_retrace": int(np.sum(a != b)),
+           "note_differing": "re-trace restarts a ray 1e-5 x diagonal past a hole and skips a solid "
+                             "cut-out hit closer than that (crossing cards); the filter sees every hit"}
+    best = {k: float("inf") for k in fns}
+    la0 = load_avg()
+    for _ in range(3):
+        for k, f in fns.items():
+            t0 = time.perf_counter()
+            f()
+            best[k] = min(best[k], time.perf_counter() - t0)
+    res.update(best)
+    res["load_avg"] = [la0, load_avg()]
+    return res
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="64 samples, 30 % of the cards")
@@ -137,7 +202,13 @@ def main(argv=None) -> int:
     for scene in SCENES:
         for k in ("shadow", "bounce"):
             r = res[scene][k]
-            print(f"  {scene} {k}: masked {r['masked_s']:.2f} s, opaque {r['opaque_s']:.2f} s")
+            extra = f", masked re-trace route {r['retrace_s']:.2f} s" if "retrace_s" in r else ""
+            print(f"  {scene} {k}: masked {r['masked_s']:.2f} s, opaque {r['opaque_s']:.2f} s{extra}")
+        q = res[scene]["queries"]
+        if "rays" in q:
+            print(f"  {scene} queries ({q['rays']} rays): filter {q['filter_s']:.2f} s (2 threads "
+                  f"{q['filter_2_threads_s']:.2f}), re-trace {q['retrace_s']:.2f} s, opaque embreex "
+                  f"{q['opaque_embreex_s']:.2f} s, opaque same path {q['opaque_same_path_s']:.2f} s")
     for g_ in goals:
         print(f"  goal {'met' if g_['met'] else 'MISSED'}: {g_['goal']}: {g_['value']:.4g} {g_['op']} {g_['target']}")
     print(f"wrote {OUT}")
@@ -151,21 +222,45 @@ def scene_case(scene: str, q: bool, samples: int, ratios: list, goals: list) -> 
         masked, opaque = Path(d) / "masked.glb", Path(d) / "opaque.glb"
         res["scene"] = build(masked, scene, "MASK", q)
         build(opaque, scene, "OPAQUE", q)
+        from prtkit.baking import alpha, embree_filter
+
         bake_seconds(masked, 16, 1)                        # warm-up: numba kernels, Embree, imports
+        bake_seconds(masked, 16, 0)
         bake_seconds(opaque, 16, 1)
         for name, bounces in (("shadow", 0), ("bounce", 1)):
-            tm, to = [], []
+            tm, to, tr = [], [], []
             la0 = load_avg()
-            for _ in range(3):                              # interleaved: the load hits both alike
+            for _ in range(3):                              # interleaved: the load hits all alike
                 tm.append(bake_seconds(masked, samples, bounces))
                 to.append(bake_seconds(opaque, samples, bounces))
+                if bounces == 0:
+                    alpha.ROUTE = "retrace"
+                    try:
+                        tr.append(bake_seconds(masked, samples, bounces))
+                    finally:
+                        alpha.ROUTE = "filter"
             m, o = statistics.median(tm), statistics.median(to)
             res[name] = {"masked_s": m, "opaque_s": o, "runs_masked": tm, "runs_opaque": to,
-                         "bounces": bounces, "load_avg": [la0, load_avg()]}
+                         "bounces": bounces, "load_avg": [la0, load_avg()],
+                         "occlusion_route": "filter" if embree_filter.unavailable_reason() is None else
+                         f"retrace ({embree_filter.unavailable_reason()})"}
+            if tr:
+                res[name].update(retrace_s=statistics.median(tr), runs_retrace=tr)
+                ratios.append(ratio(f"masked bake, re-trace route ({scene}, {name})", res[name]["retrace_s"],
+                                    f"opaque bake ({scene}, {name})", o, what="seconds"))
             ratios.append(ratio(f"masked bake ({scene}, {name})", m, f"opaque bake ({scene}, {name})", o,
                                 what="seconds"))
             goals.append(goal(f"alpha-masked bake <= 1.5 x the opaque bake ({scene}, {name})", m / o, "<=", 1.5,
                               figure=f"{scene} {name}: masked / opaque bake seconds"))
+        q = res["queries"] = query_case(masked, samples)
+        if "rays" in q:
+            for k, label in (("opaque_embreex_s", "opaque scene, embreex occlusion"),
+                             ("opaque_same_path_s", "opaque scene, the filter route's tracer without filter")):
+                ratios.append(ratio(f"masked occlusion queries, filter ({scene})", q["filter_s"],
+                                    f"{label} ({scene})", q[k], what="seconds, same rays"))
+            ratios.append(ratio(f"masked occlusion queries, re-trace ({scene})", q["retrace_s"],
+                                f"masked occlusion queries, filter ({scene})", q["filter_s"],
+                                what="seconds, same rays"))
     return res
 
 

@@ -12,8 +12,11 @@ bumps) and an icosphere resting on it, baked per texel at order 3, shadowed, no 
   texel; drawn by :class:`prtkit.render.directional.DirectionalView` with the per-pixel normal.
 
 Figures: transfer bytes (directional / scalar: n^2 by construction, measured on the bundles), bake
-seconds (median of 3 interleaved runs), and per-frame milliseconds of a 320 x 240 frame under a new
-lighting, each view set up once (:func:`benchlib.stable_time`).  The issue sets no target: the
+seconds (median of 3 interleaved runs), per-frame milliseconds of a 320 x 240 frame under a new
+lighting, each view set up once (:func:`benchlib.stable_time`), and the glTF files an engine loads:
+both bundles CPCA-compressed alike (64 clusters, 4 components, float weights), the scalar texel
+export (``prtkit export``) against the directional one (``prtkit export --directional``: the
+glossy matrices, per-texel maps, the normal map PNG, TEXCOORD_2 and TANGENT), bytes on disk.  The issue sets no target: the
 figures are reported (``goals`` is empty).  Writes ``benchmarks/out/bench_directional.json``.
 """
 
@@ -80,6 +83,8 @@ def main(argv=None) -> int:
     from prtkit.render import Camera, Renderer
     from prtkit.render.directional import DirectionalView
     from prtkit.render.raster import project_vertices, rasterize_mesh
+    from prtkit.export import export_gltf
+    from prtkit.export.directional import export_directional_gltf
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="48-texel atlas, 64 samples")
@@ -104,6 +109,13 @@ def main(argv=None) -> int:
             directional = prtkit.bake(glb, glossy=True, **common)
             td.append(time.perf_counter() - t0)
         mesh = load_mesh(glb)
+        cpca = dict(clusters=64, pca=4)
+        sc, dc = prtkit.compress(scalar, **cpca), prtkit.compress(directional, **cpca)
+        export_gltf(sc, Path(d) / "scalar.glb")
+        export_directional_gltf(dc, mesh, Path(d) / "directional.glb")
+        res["export_bytes"] = {"scalar": (Path(d) / "scalar.glb").stat().st_size,
+                               "directional": (Path(d) / "directional.glb").stat().st_size,
+                               "cpca": cpca, "weights": "float"}
     cam = Camera(position=(3.0, 2.5, 3.0), target=(0.0, 0.3, 0.0), up=(0.0, 1.0, 0.0), fov=45.0)
     light = np.zeros((ORDER * ORDER, 3))
     light[0], light[3] = 2 * np.sqrt(np.pi), 2 * np.sqrt(np.pi / 3)
@@ -123,6 +135,8 @@ def main(argv=None) -> int:
         ratio("directional bake", res["bake_s"]["directional"], "scalar bake", res["bake_s"]["scalar"],
               what="seconds"),
         ratio("directional frame", fd["ms"], "scalar frame", fs["ms"], what="milliseconds per frame"),
+        ratio("directional glTF export", res["export_bytes"]["directional"], "scalar glTF export",
+              res["export_bytes"]["scalar"], what="bytes on disk, CPCA 64 x 4"),
     ]
     res["goals"] = []
     res["machine"]["load_avg_end"] = load_avg()

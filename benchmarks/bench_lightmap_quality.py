@@ -17,7 +17,8 @@ Run:  .venv/bin/python benchmarks/bench_lightmap_quality.py [--quick]
 3. **Noise** - the held scene: a ball (radius 0.5, centre 1 above the floor) over a 3 x 3
    two-triangle floor, 96^2 atlas, order 3, shadowed (no bounce), baked with 256, 1024 and 16,384
    samples (the reference).  Relative RMS error of the transfer against the reference, raw and
-   denoised (levels 1 and 2).  Goal: 256 samples + denoising (default level) <= the error of 1024
+   denoised as the bake denoises (levels 1 and 2: visibility guide, unshadowed prior), and level 1
+   without the prior (what the prior buys).  Goal: 256 samples + denoising (default level) <= the error of 1024
    samples raw.  **Contact-shadow sharpness**: the floor's occlusion ``2 sqrt(pi) T_0`` against the
    analytic ``1 - r^2 h / d^3`` (d the distance to the ball's centre): the shadow's depth at its
    centre (analytic 0.25) and the radius where it is half as deep (analytic 0.766), raw and denoised.
@@ -170,7 +171,7 @@ def _shadow(occlusion, r) -> dict:
 def noise(texels: int, ref_samples: int) -> dict:
     """Part 3: 256 + denoising against 1024 samples, errors against a ``ref_samples`` bake."""
     import prtkit
-    from prtkit.baking.denoise import denoise_rows, visibility_guide
+    from prtkit.baking.denoise import denoise_rows, unshadowed_transfer, visibility_guide
 
     scene = _ball_scene()
     out: dict = {"scene": f"ball r={R_BALL} at h={H_BALL} over a {2 * FLOOR_HALF:g} x {2 * FLOOR_HALF:g} floor",
@@ -198,16 +199,21 @@ def noise(texels: int, ref_samples: int) -> dict:
         s["rms_vs_analytic_r_lt_1"] = float(np.sqrt(np.mean((occ[near] - analytic[near]) ** 2)))
         return s
 
+    prior = unshadowed_transfer(rows.samples.normals, 3)[:, None, :]
     variants = {"analytic": {"shadow": _shadow(analytic, r)}}
     for S in (256, 1024, ref_samples):
         variants[f"{S}"] = {"error": err(T[S]), "shadow": shadow(T[S]), "bake_s": secs[S]}
         if S == ref_samples:
             variants[f"{S}"]["error"] = 0.0
+        g, v = visibility_guide(T[S], True, S)
         for L in (1, 2):
-            g, v = visibility_guide(T[S], True, S)
+            # as the bake runs it (lightmap_filters): visibility guide and the unshadowed prior
             t0 = time.perf_counter()
-            x, _ = denoise_rows(T[S], rows, L, g, v)
+            x, _ = denoise_rows(T[S], rows, L, g, v, prior)
             variants[f"{S}+denoise{L}"] = {"error": err(x), "shadow": shadow(x), "denoise_s": time.perf_counter() - t0}
+        # what each part buys: the same filter without the prior
+        x, _ = denoise_rows(T[S], rows, 1, g, v)
+        variants[f"{S}+denoise1 no prior"] = {"error": err(x), "shadow": shadow(x)}
     out["variants"] = variants
     out["rows"] = int(ref.shape[0])
     return out
@@ -255,7 +261,7 @@ def main(argv=None) -> dict:
           f"({100 * res['ratios'][0]['value']:.1f} %)")
     for k, x in v.items():
         e = f"error {x['error']:.5f} " if "error" in x else ""
-        print(f"noise {k:>16}: {e}shadow depth {x['shadow']['depth']:.3f}, half-depth radius "
+        print(f"noise {k:>25}: {e}shadow depth {x['shadow']['depth']:.3f}, half-depth radius "
               f"{x['shadow']['half_depth_radius']:.3f}")
     for g in res["goals"]:
         print(f"goal {g['goal']}: {g['value']:.3f} {g['op']} {g['target']} -> {'met' if g['met'] else 'MISSED'}")

@@ -15,9 +15,16 @@ Side by side in one process (the machine is shared: every timing carries os.getl
   times the albedo into a float64 / float32 buffer (**the same output** as ``Relighter.frame``);
   ``Relighter`` raw; ``Relighter`` CPCA with each in-memory weight encoding (float32, float16,
   snorm16, snorm8), float64 or ``out=`` float32 output, one and two threads; and the
-  **streaming bound** of each CPCA route: its bytes read + written (cluster order int32, the
-  weights, the float32 albedo, the output) over the bandwidth of a compiled copy of a 256 MB
-  array measured in the same run with the same threads.  Every ratio names its baseline.
+  **streaming bound** of each route (CPCA and raw), measured in the same rounds with the same
+  threads: a compiled pass (``prtkit.relight.kernels.stream_bound``) that reads once the very
+  arrays the frame reads (``Relighter.streamed_arrays()``: cluster order int32 + the weights +
+  the cluster-order albedo unless it is constant per cluster; raw: the transfer + the albedo)
+  and overwrites a buffer of the frame's output shape and dtype - the same bytes, the same cache
+  residency (the bunny's arrays sit in L2/L3, the 1M rows' do not) and the same write-allocate
+  stores, so a frame cannot beat it except by timing noise.  (A large-array copy's GB/s is still
+  reported, for information only: it was the earlier bound, and it ignores caches and counts a
+  copy's write-allocate traffic as one pass, so a frame could "beat" it.)  Every ratio names its
+  baseline.
 * **glossy**: the real glossy bake of the bunny (order 5, grey transfer) compressed by prtkit CPCA
   (256, 8) in both forms - incident radiance (any BRDF) and exit radiance (Sloan et al. 2003, for
   the fixed BRDF) - per frame with a moving camera (a new position every frame) and a fixed one:
@@ -52,7 +59,7 @@ from benchlib import fit_exponent, goal, load_avg, ratio, stable_time  # noqa: E
 from prtkit import sh  # noqa: E402
 from prtkit.bundle import Bundle, load  # noqa: E402
 from prtkit.relight import Relighter, rotation_about_axis  # noqa: E402
-from prtkit.relight.kernels import frame_threads  # noqa: E402
+from prtkit.relight.kernels import frame_threads, stream_bound  # noqa: E402
 
 OUT = Path(__file__).resolve().parent / "out" / "bench_relight.json"
 
@@ -203,9 +210,10 @@ def raw_products(b: Bundle) -> dict:
 
 
 def streaming_probe(nbytes: int = 256 << 20):
-    """Bandwidth of this machine now: a compiled copy of a large float32 array (read + write, one
-    or two threads on disjoint halves), bytes moved / time.  The streaming bound of a frame is
-    its bytes read + written divided by this."""
+    """Bandwidth of this machine now, for information: a compiled copy of a large float32 array
+    (read + write, one or two threads on disjoint halves), bytes moved / time.  Not the bound of a
+    frame (that is ``stream_bound`` on the frame's own arrays): this copy's arrays miss every
+    cache and its write-allocate reads are not counted."""
     from numba import njit
     from prtkit.relight.kernels import split_rows
 
@@ -235,6 +243,8 @@ def diffuse_case(b: Bundle, ls, res_ratios: list, res_goals: list, label: str, *
     n = len(ls)
     prod = raw_products(b)
     probe, probe_bytes = streaming_probe()
+    bound_out = {"f64": np.empty((V, 3)), "f32": np.empty((V, 3), np.float32)}
+    nbytes = {}
     encodings = ("float32", "float16", "snorm16", "snorm8")
     tm = {}
     for t in (1, 2):
@@ -248,10 +258,19 @@ def diffuse_case(b: Bundle, ls, res_ratios: list, res_goals: list, label: str, *
         raw = Relighter(b, use_compressed=False, threads=t)
         fns[f"relighter_raw_f64_t{t}"] = lambda i, r=raw: r.frame(ls[i % n])
         fns[f"relighter_raw_f32_t{t}"] = lambda i, r=raw: r.frame(ls[i % n], out=prod["o32"])
+        for o, ob in bound_out.items():
+            arrays = raw.streamed_arrays()
+            nbytes[f"raw_{o}"] = sum(a.nbytes for a in arrays) + ob.nbytes
+            fns[f"bound_raw_{o}_t{t}"] = lambda i, a=arrays, ob=ob, t=t: stream_bound(a, ob, threads=t)
         for w in encodings:
             r = Relighter(b, use_compressed=True, weights=w, threads=t)
             fns[f"cpca_{w}_f64_t{t}"] = lambda i, r=r: r.frame(ls[i % n])
             fns[f"cpca_{w}_f32_t{t}"] = lambda i, r=r: r.frame(ls[i % n], out=prod["o32"])
+            for o, ob in bound_out.items():
+                # the frame's own arrays, read once, and its output buffer written once
+                arrays = r.streamed_arrays()
+                nbytes[f"{w}_{o}"] = sum(a.nbytes for a in arrays) + ob.nbytes
+                fns[f"bound_{w}_{o}_t{t}"] = lambda i, a=arrays, ob=ob, t=t: stream_bound(a, ob, threads=t)
         with threadpool_limits(limits=t, user_api="blas"):          # BLAS gets the frame's threads
             got = interleaved_times(fns, rounds=rounds, min_round_s=0.1)
         kbest = min(prod["fns"], key=lambda k: got[f"raw_{k}_t{t}"]["min_ms"])
@@ -264,18 +283,14 @@ def diffuse_case(b: Bundle, ls, res_ratios: list, res_goals: list, label: str, *
     ms = {k: v["min_ms"] for k, v in tm.items()}
     tb = min((1, 2), key=lambda t: ms[f"raw_{d[f'best_plain_product_t{t}']}_t{t}"])
     plain = ms[f"raw_{d[f'best_plain_product_t{tb}']}_t{tb}"]
-    # bytes of a CPCA frame: cluster order (int32) + weights + albedo (float32) + output
-    wbytes = {w: {"float32": 4, "float16": 2, "snorm16": 2, "snorm8": 1}[w] for w in encodings}
+    # bytes each frame reads + writes (its streaming bound's traffic, measured above as bound_*)
     R = {}
+    d["frame_bytes"] = nbytes
     for t in (1, 2):
         bw = probe_bytes / (ms[f"bandwidth_copy_t{t}"] * 1e-3)
-        d[f"bandwidth_GBps_t{t}"] = bw / 1e9
-        for w in encodings:
-            for o, ob in (("f64", 24), ("f32", 12)):
-                nb = V * (4 + P * wbytes[w] + 12 + ob)
-                d.setdefault("frame_bytes", {})[f"{w}_{o}"] = nb
-                ms[f"bound_{w}_{o}_t{t}"] = nb / bw * 1e3
-        d.setdefault("raw_frame_bytes", {})["f64"] = V * (b.channels * b.n_coeffs * 4 + 12 + 24)
+        d[f"bandwidth_GBps_t{t}"] = bw / 1e9                         # information only (see the docstring)
+        for k, nb in nbytes.items():
+            d.setdefault(f"bound_GBps_t{t}", {})[k] = nb / (ms[f"bound_{k}_t{t}"] * 1e-3) / 1e9
     # the best CPCA route per output type (encodings and threads), and its own bound
     best = {o: min(((w, t) for w in encodings for t in (1, 2)), key=lambda wt: ms[f"cpca_{wt[0]}_{o}_t{wt[1]}"])
             for o in ("f64", "f32")}
@@ -303,8 +318,15 @@ def diffuse_case(b: Bundle, ls, res_ratios: list, res_goals: list, label: str, *
             f"Relighter CPCA {w} t{t} ({o} out)", ms[f"cpca_{w}_{o}_t{t}"], what="speed-up (ms / ms)")
         R[f"cpca_{o}_vs_its_streaming_bound"] = ratio(
             f"Relighter CPCA {w} t{t} ({o} out)", ms[f"cpca_{w}_{o}_t{t}"],
-            f"its bytes read + written / copy bandwidth (t{t}, measured in this run)", ms[f"bound_{w}_{o}_t{t}"],
-            what="frame time over streaming bound")
+            f"its streaming bound: one compiled pass reading its arrays ({nbytes[f'{w}_{o}']} B with the output) and "
+            f"writing its output (t{t}, same rounds)", ms[f"bound_{w}_{o}_t{t}"],
+            what="frame time over streaming bound (>= 1 but for noise)")
+    for o in ("f64", "f32"):
+        t = min((1, 2), key=lambda t: ms[f"relighter_raw_{o}_t{t}"])
+        R[f"relighter_raw_{o}_vs_its_streaming_bound"] = ratio(
+            f"Relighter raw frame t{t} ({o} out)", ms[f"relighter_raw_{o}_t{t}"],
+            f"its streaming bound (transfer + albedo read, output written, t{t}, same rounds)",
+            ms[f"bound_raw_{o}_t{t}"], what="frame time over streaming bound")
     R["cpca_float32_default_vs_raw_same_output"] = ratio(
         "best numpy raw product x albedo into a float64 buffer", min(ms["raw_same_f64_t1"], ms["raw_same_f64_t2"]),
         "Relighter CPCA default (float32 weights, float64 out, auto threads)",
@@ -351,7 +373,8 @@ def diffuse_case(b: Bundle, ls, res_ratios: list, res_goals: list, label: str, *
           f"CPCA f64 {d['best_cpca']['f64']} x{R['cpca_f64_vs_raw_same_output']['value']:.2f} the same-output raw, "
           f"{R['cpca_f64_vs_its_streaming_bound']['value']:.2f}x its bound; CPCA f32 {d['best_cpca']['f32']} "
           f"x{R['cpca_f32_vs_raw_same_output']['value']:.2f}, {R['cpca_f32_vs_its_streaming_bound']['value']:.2f}x "
-          f"its bound; bandwidth {d['bandwidth_GBps_t1']:.1f}/{d['bandwidth_GBps_t2']:.1f} GB/s; load {load_avg()}", flush=True)
+          f"its bound; raw {R['relighter_raw_f64_vs_its_streaming_bound']['value']:.2f}x its bound; copy bandwidth "
+          f"{d['bandwidth_GBps_t1']:.1f}/{d['bandwidth_GBps_t2']:.1f} GB/s (information); load {load_avg()}", flush=True)
     return d
 
 

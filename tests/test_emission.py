@@ -212,3 +212,53 @@ def test_the_emission_is_the_same_whatever_the_chunking_or_memory_route(tmp_path
     monkeypatch.setattr(emission, "RAYS_PER_CHUNK", 64 * 7)     # chunks of 7 rows
     retraced = prtkit.bake(path, order=2, samples=64, bounces=2, workers=1, chunk_size=5)
     assert kept.arrays["emission"].tobytes() == retraced.arrays["emission"].tobytes()
+
+
+def test_the_renderer_adds_the_emitters_light_to_glossy_rows_too(window, tmp_path):
+    """A glossy bake of the same scene, in the dark: its rows' exit radiance is albedo x emission +
+    emitted (what Bundle.exit_radiance gives), so the renderer's floor matches the diffuse bundle's."""
+    from prtkit.render.renderer import Renderer
+
+    path = write_scene(tmp_path / "window.glb")
+    g = prtkit.bake(path, order=2, samples=S, bounces=1, workers=1, glossy=True)
+    dark = np.zeros((4, 3))
+    want = g.albedo.astype(np.float64) * g.arrays["emission"] + g.arrays["emitted"]
+    rd = Renderer(window, width=96, height=72)
+    rg = Renderer(g, width=96, height=72)
+    img_d, img_g = rd.render(dark), rg.render(dark)
+    floor = rg.mask & np.isin(rg.raster.face_id, np.flatnonzero(g.face_material == g.face_material.min()))
+    assert floor.sum() > 300 and img_g[floor].max() > 0.1
+    # both bakes see the same window through the same rays: equal to float32 rounding
+    assert np.allclose(img_g[floor], img_d[floor], rtol=1e-4, atol=1e-5)
+    assert np.allclose(g.exit_radiance(dark, view_dirs=np.tile([0.0, 1.0, 0.0], (len(g.positions), 1))), want,
+                       rtol=1e-5, atol=1e-7)
+    # and the window shows its own L_e once (sharp per pixel), as the diffuse bundle draws it
+    win = rg.mask & ~floor
+    assert win.sum() > 50 and np.isclose(np.percentile(img_g[win][:, 0], 95), STRENGTH, rtol=1e-4)
+    assert np.allclose(img_g[rg.mask], img_d[rg.mask], rtol=1e-4, atol=1e-5)
+
+
+def test_the_directional_option_adds_the_emitters_light_like_the_renderer(tmp_path):
+    """A glossy texel bake of the window scene (flat normals: the directional shading is the
+    texel's own cosine lobe) in the dark: albedo x emission on the floor and the window's own L_e,
+    as the scalar renderer draws the same rows."""
+    from prtkit.render.camera import Camera
+    from prtkit.mesh import load_mesh
+    from prtkit.render.directional import DirectionalView
+    from prtkit.render.raster import project_vertices, rasterize_mesh
+    from prtkit.render.renderer import Renderer
+
+    path = write_scene(tmp_path / "window.glb")
+    g = prtkit.bake(path, order=2, samples=256, bounces=0, workers=1, glossy=True, texels=48)
+    assert "emission" in g.arrays
+    cam = Camera(position=(0.0, 1.2, 1.3), target=(0.0, 0.0, 0.0), fov=50.0)
+    W, H = 96, 72
+    raster = rasterize_mesh(g.positions, g.faces, cam, W, H)
+    view = DirectionalView(g, load_mesh(str(path)), raster,
+                           project_vertices(g.positions, cam.view_projection(W, H)))
+    dark = np.zeros((4, 3))
+    img = view.render(dark)
+    ref = Renderer(g, width=W, height=H, camera=cam).render(dark)
+    m = raster.mask
+    assert img[m].max() > 0.1
+    assert np.percentile(np.abs(img[m] - ref[m]), 99) < 2e-3 * max(float(ref[m].max()), 1.0)

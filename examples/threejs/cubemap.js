@@ -10,6 +10,15 @@
 //   3. vertex rows: E becomes a dynamic vertex attribute; texel rows: E fills a float lightmap
 //      through the file's row map, filtered per pixel with the empty texels dropped (section 3b);
 //   4. the fragment shader multiplies by the glTF albedo (baseColorFactor x map x COLOR_0).
+// Scenes with emitters (extras.prtkit.emission, prtkit.export.emission), as the SH page does:
+// every row adds the bake's constant light of the emissive surfaces to its E before step 3
+// (vertex rows: the _PRT_EMISSION attribute; texel rows: the atlas emission_map at the row's own
+// texel, which the dilated row map then spreads like E), and each pixel adds its material's own
+// emission (emissive x emissiveIntensity x emissiveMap):
+//   radiance = albedo x (T.l + emission) + emissive.
+// glTF alphaMode MASK (GLTFLoader's alphaTest = alphaCutoff), as the SH page (prt.js) does: a pixel
+// whose coverage, baseColorFactor.a x baseColorTexture.a at its UV, is below the cutoff is
+// discarded and the surface behind it shows; BLEND is drawn opaque, as prtkit.render does.
 // Frames are coalesced: one in flight, and the latest rotation asked next.  H-matrix exports are
 // not relit here (their block tree is not ported to JavaScript): prtkit's Python decoder
 // (prtkit.export.pixel_runtime) reads them.
@@ -94,6 +103,35 @@ const albedoGLSL = /* glsl */`
     return a;
   }`;
 
+/**
+ * The emitters' constant light per row (Float32Array rows x 3, before albedo), or null for a
+ * scene without emitters: the _PRT_EMISSION vertex attribute (GLTFLoader lower-cases its name), or
+ * for texel rows the atlas emission_map (W H x 3, row 0 = top) at each row's own texel.
+ */
+async function emissionRows(gltf, geometry, info) {
+  if (!info.emission) return null;
+  const R = info.rows, out = new Float32Array(3 * R);
+  if (info.sample_layout === 'texel') {
+    const A = info.atlas, get = (i) => gltf.parser.getDependency('accessor', i);
+    if (A.emission_map === undefined) throw new Error('cube-map export: emission entry without atlas.emission_map');
+    const map = (await get(A.emission_map)).array, texels = (await get(A.row_texels)).array;
+    for (let p = 0; p < R; p++) for (let c = 0; c < 3; c++) out[3 * p + c] = map[3 * texels[p] + c];
+  } else {
+    const attr = geometry.getAttribute(info.emission.attribute.toLowerCase());
+    if (!attr) throw new Error(`cube-map export: no ${info.emission.attribute} attribute`);
+    out.set(floats(attr).subarray(0, 3 * R));
+  }
+  return out;
+}
+
+/** E + emission per row (float32, as the outputs upload it); E itself without emitters. */
+export function withEmission(E, emission) {
+  if (!emission) return E;
+  const out = new Float32Array(E.length);
+  for (let i = 0; i < E.length; i++) out[i] = E[i] + emission[i];
+  return out;
+}
+
 /** Vertex rows: the per-frame E as one dynamic attribute shared by every mesh of the export. */
 function vertexOutput(meshes, rows) {
   const attr = new THREE.BufferAttribute(new Float32Array(3 * rows), 3);
@@ -155,15 +193,69 @@ async function texelOutput(gltf, meshes, info) {
   };
 }
 
-/** The ShaderMaterial of one mesh: irradiance (vertex or lightmap) x the glTF albedo. */
+const emissionGLSL = /* glsl */`
+  #ifdef USE_EMISSION
+  uniform vec3 emissive;                   // emissiveFactor x emissiveStrength, linear
+  #ifdef USE_EMISSIVE_MAP
+  uniform sampler2D emissiveMap;           // sRGB, decoded by the sampler
+  #endif
+  #endif
+  vec3 ownEmission() {                     // the material's own emitted radiance (0 off emitters)
+    #ifdef USE_EMISSION
+    vec3 e = emissive;
+    #ifdef USE_EMISSIVE_MAP
+    e *= texture(emissiveMap, vUv).rgb;
+    #endif
+    return e;
+    #else
+    return vec3(0.0);
+    #endif
+  }`;
+
+/** A glTF material's own emission as uniforms and defines (none for a material that emits nothing). */
+function emissiveTerms(m) {
+  const e = (m.emissive ? m.emissive.clone() : new THREE.Color(0, 0, 0)).multiplyScalar(m.emissiveIntensity ?? 1);
+  const map = m.emissiveMap || null;
+  if (!map && e.r === 0 && e.g === 0 && e.b === 0) return { defines: {}, uniforms: {} };
+  return { defines: { USE_EMISSION: 1, ...(map ? { USE_EMISSIVE_MAP: 1 } : {}) },
+    uniforms: { emissive: { value: e }, emissiveMap: { value: map } } };
+}
+
+const maskGLSL = /* glsl */`
+  #ifdef USE_ALPHA_MASK
+  uniform float opacity;                   // baseColorFactor.a
+  uniform float alphaCutoff;               // alphaMode MASK
+  float coverage() {                       // baseColorFactor.a x baseColorTexture.a (COLOR_0.a ignored)
+    float c = opacity;
+    #ifdef USE_ALBEDO_MAP
+    c *= texture(albedoMap, vUv).a;
+    #endif
+    return c;
+  }
+  #endif`;
+
+/**
+ * A glTF material's alpha mask as uniforms and defines: MASK (GLTFLoader sets alphaTest to the
+ * alphaCutoff) discards the pixels whose coverage is below it; OPAQUE and BLEND get nothing (BLEND
+ * is drawn opaque: the ShaderMaterial is not transparent, as the SH page's is not).
+ */
+function maskTerms(m) {
+  if (!(m.alphaTest > 0)) return { defines: {}, uniforms: {} };
+  return { defines: { USE_ALPHA_MASK: 1 },
+    uniforms: { opacity: { value: m.opacity ?? 1 }, alphaCutoff: { value: m.alphaTest } } };
+}
+
+/** The ShaderMaterial of one mesh: irradiance (vertex or lightmap) x the glTF albedo + its emission,
+ * its alpha-masked pixels discarded. */
 function cubeMapMaterial(mesh, out, exposure) {
   const g = mesh.geometry;
   if (g.getAttribute('color')) g.setAttribute('prtAlbedo', g.getAttribute('color'));
   else g.setAttribute('prtAlbedo', new THREE.Float32BufferAttribute(new Float32Array(g.getAttribute('position').count * 3).fill(1), 3));
-  const map = mesh.material.map || null;
+  const map = mesh.material.map || null, own = emissiveTerms(mesh.material), cut = maskTerms(mesh.material);
   const material = new THREE.ShaderMaterial({
-    glslVersion: THREE.GLSL3, side: mesh.material.side, defines: map ? { USE_ALBEDO_MAP: 1 } : {},
-    uniforms: { ...out.uniforms, albedoMap: { value: map }, exposure: { value: exposure },
+    glslVersion: THREE.GLSL3, side: mesh.material.side,
+    defines: { ...(map ? { USE_ALBEDO_MAP: 1 } : {}), ...own.defines, ...cut.defines },
+    uniforms: { ...out.uniforms, albedoMap: { value: map }, exposure: { value: exposure }, ...own.uniforms, ...cut.uniforms,
       baseColor: { value: mesh.material.color ? mesh.material.color.clone() : new THREE.Color(1, 1, 1) } },
     vertexShader: /* glsl */`
       in vec3 prtAlbedo;
@@ -181,9 +273,20 @@ function cubeMapMaterial(mesh, out, exposure) {
       uniform float exposure;
       ${out.fragment}
       ${albedoGLSL}
+      ${emissionGLSL}
+      ${maskGLSL}
       ${srgbGLSL}
       layout(location = 0) out vec4 fragColor;
-      void main() { fragColor = vec4(srgb(exposure * irradiance() * albedo()), 1.0); }`,
+      void main() {
+        #ifdef USE_ALPHA_MASK
+        if (coverage() < alphaCutoff) discard;   // a hole: what is behind shows (depth not written)
+        #endif
+        #ifdef USE_EMISSION
+        fragColor = vec4(srgb(exposure * (irradiance() * albedo() + ownEmission())), 1.0);
+        #else
+        fragColor = vec4(srgb(exposure * irradiance() * albedo()), 1.0);
+        #endif
+      }`,
   });
   material.name = mesh.material.name;
   return material;
@@ -196,7 +299,8 @@ export const rowMajor = (m) => { const e = m.elements; return [e[0], e[3], e[6],
  * Relight a cube-map export in the page.  meshes: GLTFLoader's meshes of the export (all carrying
  * the block); img: the decoded environment; terms: wavelet lighting terms (null: all); workers:
  * how many Web Workers share each frame (default one: two were not measured faster here).
- * Returns {materials, request(R), settled(), frames, timing, info, relighter}.
+ * Returns {materials, request(R), settled(), frames, timing, info, relighter, emission}
+ * (emission: the rows' constant emitter light added to every frame's E, or null).
  */
 export async function createCubeMapPrt(gltf, meshes, img, { exposure = 1, terms = null, workerUrl, workers = workerCount(), onFrame = () => {} } = {}) {
   const info = meshes[0].geometry.userData.prtkit;
@@ -206,8 +310,9 @@ export async function createCubeMapPrt(gltf, meshes, img, { exposure = 1, terms 
   await relighter.init(spec);
   await relighter.setImage(0, img);
   const out = info.sample_layout === 'texel' ? await texelOutput(gltf, meshes, info) : vertexOutput(meshes, info.rows);
+  const emission = await emissionRows(gltf, meshes[0].geometry, info);   // null without emitters
   const materials = meshes.map((m) => cubeMapMaterial(m, out, exposure));
-  const state = { materials, info, relighter, frames: 0, timing: null, error: null, R: null, busy: false, waiters: [],
+  const state = { materials, info, relighter, emission, frames: 0, timing: null, error: null, R: null, busy: false, waiters: [],
     terms: info.storage === 'wavelet' ? terms : null };
   async function pump() {
     state.busy = true;
@@ -216,7 +321,7 @@ export async function createCubeMapPrt(gltf, meshes, img, { exposure = 1, terms 
       state.R = null;
       try {
         const r = await relighter.frame(0, R, state.terms);
-        out.show(r.E);
+        out.show(withEmission(r.E, emission));      // + the emitters' constant light
         state.frames++;
         state.timing = { projectMs: r.projectMs, productMs: r.productMs, roundTripMs: performance.now() - t0 };
         state.error = null;

@@ -13,6 +13,12 @@
 // to the world frame [t, n x t, n] by ZYZ angles and the quarter turn; no specular when n.v <= 0.
 // A port of the viewer's shaders/texel-glossy.js to the file's data; prtkit.export.glossy is the
 // numpy reference.
+//
+// Directional mode (shade=directional, exports with extras.prtkit.directional: prtkit export
+// --directional): the pixel's normal-mapped normal n (the material's normalTexture at TEXCOORD_2,
+// glTF tangent space with TANGENT and its w handedness, normalScale) and the cosine lobe only:
+//   L_o = base colour (pixel) * sum_i A_l y_i(n) L_i,  L the stencil's mix of its texels' L
+// prtkit render --directional's picture (prtkit.export.glossy_runtime.directional_irradiance_from_export).
 import * as THREE from 'three';
 import { SHRotator, lightFromJson } from './prt.js';
 
@@ -70,6 +76,26 @@ uniform sampler2D uAlbedo, uPoint, uNormal, uLobe, uF0;
 uniform float uShK[N2];
 uniform float uCosBand[ORDER];
 uniform bool uPerPixel;
+#ifdef DIRECTIONAL
+uniform sampler2D uNormalMap, uMap;  // the material's normal map (linear RGB) and base-colour texture
+uniform bool uHasNormalMap, uHasMap;
+uniform float uNormalScale;
+uniform vec3 uColor;                // baseColorFactor (linear)
+// glTF's tangent-space normal map (prtkit.mesh.normal_maps): N the interpolated normal, T the
+// interpolated tangent made perpendicular to it, B = sign(w) N x T.
+vec3 mappedNormal(vec3 N, vec4 tg, vec2 nuv) {
+  N = normalize(N);
+  if (!uHasNormalMap) return N;
+  vec3 T = tg.xyz - dot(N, tg.xyz) * N;
+  if (length(T) <= 0.0) return N;
+  T = normalize(T);
+  vec3 B = (tg.w < 0.0 ? -1.0 : 1.0) * cross(N, T);
+  vec3 c = 2.0 * texture(uNormalMap, nuv).rgb - 1.0;
+  vec3 nt = normalize(vec3(c.xy * uNormalScale, c.z));
+  vec3 n = nt.x * T + nt.y * B + nt.z * N;
+  return length(n) > 0.0 ? normalize(n) : N;
+}
+#endif
 #ifdef GGX
 uniform sampler2D uGgx;             // R32F: N2 x (nodes views 2)
 uniform int uViews;
@@ -274,7 +300,7 @@ export function createGlossyVertexMaterial(mesh, prt, { exposure = 1, table }) {
 }
 
 /** The ShaderMaterial of one glossy texel mesh (see the top of this file). */
-export function createGlossyTexelMaterial(mesh, prt, { exposure = 1, table, perPixel = true }) {
+export function createGlossyTexelMaterial(mesh, prt, { exposure = 1, table, perPixel = true, directional = false }) {
   const { atlas } = prt, g = mesh.geometry, lm = g.getAttribute('uv1');
   if (!lm) throw new Error('texel export without TEXCOORD_1 (lightmap UVs)');
   g.setAttribute('prtLightmapUv', lm);
@@ -289,6 +315,7 @@ export function createGlossyTexelMaterial(mesh, prt, { exposure = 1, table, perP
     uNormal: { value: nr }, uLobe: { value: lobe }, uF0: { value: f0 }, uPerPixel: { value: perPixel },
     uAtlas: { value: [W, H] }, exposure: { value: exposure } });
   weights.forEach((t, q) => { uniforms[`uW${q}`] = { value: t }; });
+  if (directional) Object.assign(defines, directionalInputs(mesh, prt, uniforms));
   let wdecl = '', wsel = '';
   weights.forEach((_, q) => { wdecl += `uniform sampler2D uW${q};\n`; wsel += `  if ((j >> 2) == ${q}) return texelFetch(uW${q}, t, 0)[j & 3];\n`; });
   const material = new THREE.ShaderMaterial({
@@ -296,8 +323,15 @@ export function createGlossyTexelMaterial(mesh, prt, { exposure = 1, table, perP
     vertexShader: /* glsl */`
       in vec2 prtLightmapUv;
       out vec2 vLm; out vec3 vPos; out vec3 vN;
+      #ifdef DIRECTIONAL
+      in vec4 prtTangent; in vec2 prtNormalUv, prtUv;
+      out vec4 vT; out vec2 vNuv, vUv;
+      #endif
       void main() {
         vLm = prtLightmapUv;
+        #ifdef DIRECTIONAL
+        vT = vec4(mat3(modelMatrix) * prtTangent.xyz, prtTangent.w); vNuv = prtNormalUv; vUv = prtUv;
+        #endif
         vPos = (modelMatrix * vec4(position, 1.0)).xyz;
         vN = mat3(modelMatrix) * normal;
         gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0);
@@ -312,9 +346,15 @@ ${wsel}  return 0.0;
       uniform ivec2 uAtlas;
       uniform float exposure;
       in vec2 vLm; in vec3 vPos; in vec3 vN;
+      #ifdef DIRECTIONAL
+      in vec4 vT; in vec2 vNuv, vUv;
+      #endif
       layout(location = 0) out vec4 fragColor;
       ${SRGB}
       void main() {
+        #ifdef DIRECTIONAL
+        vec3 nd = mappedNormal(vN, vT, vNuv);
+        #endif
         vec2 size = vec2(uAtlas);
         float fx = clamp(vLm.x * size.x - 0.5, 0.0, size.x - 1.0), fy = clamp(vLm.y * size.y - 0.5, 0.0, size.y - 1.0);
         float x0 = floor(fx), y0 = floor(fy), ax = fx - x0, ay = fy - y0;
@@ -327,26 +367,60 @@ ${wsel}  return 0.0;
           int k = texelFetch(uCluster, taps[n], 0).r;
           if (k < 0 || w[n] <= 0.0) continue;
           texelL(taps[n], k, L);
+          #ifdef DIRECTIONAL
+          acc += w[n] * irradiance(nd, L);
+          ws += w[n];
+          continue;
+          #endif
           vec3 p = uPerPixel ? vPos : texelFetch(uPoint, taps[n], 0).xyz;
           vec3 nn = normalize(uPerPixel ? vN : texelFetch(uNormal, taps[n], 0).xyz);
           acc += w[n] * exitRadiance(nn, normalize(cameraPosition - p), texelFetch(uAlbedo, taps[n], 0).rgb,
                                      texelFetch(uLobe, taps[n], 0), texelFetch(uF0, taps[n], 0), L);
           ws += w[n];
         }
-        fragColor = vec4(srgb(exposure * (ws > 0.0 ? acc / ws : vec3(0.0))), 1.0);
+        vec3 e = ws > 0.0 ? acc / ws : vec3(0.0);
+        #ifdef DIRECTIONAL
+        e *= uColor * (uHasMap ? texture(uMap, vUv).rgb : vec3(1.0));
+        #endif
+        fragColor = vec4(srgb(exposure * e), 1.0);
       }`,
   });
   material.name = mesh.material.name;
   return material;
 }
 
-/** The page for glossy exports (main.js hands over): lighting JSON, yaw about +Y, lobe=texel. */
+/**
+ * Directional mode's inputs from the glTF material three.js loaded (before it is replaced): the
+ * normal map (bilinear, no mipmaps: prtkit's sampling), normalScale, the base colour and its
+ * texture; the TANGENT and TEXCOORD_2 attributes.  Returns the DIRECTIONAL define.
+ */
+function directionalInputs(mesh, prt, uniforms) {
+  if (!prt.info.directional) throw new Error('shade=directional needs an export with extras.prtkit.directional (prtkit export --directional)');
+  const g = mesh.geometry, m = mesh.material, blank = nearest(floatTexture(new Float32Array(4), 1, 1, 4));
+  const nm = m.normalMap || null;
+  if (nm) {
+    if (!g.getAttribute('tangent') || !g.getAttribute('uv2')) throw new Error('directional export without TANGENT / TEXCOORD_2');
+    nm.minFilter = nm.magFilter = THREE.LinearFilter; nm.generateMipmaps = false; nm.needsUpdate = true;
+  }
+  // three's GLTFLoader gives normalScale (s, s) with the file's TANGENT (it negates y only without one)
+  g.setAttribute('prtTangent', g.getAttribute('tangent') || new THREE.Float32BufferAttribute(new Float32Array(4 * g.getAttribute('position').count), 4));
+  g.setAttribute('prtNormalUv', g.getAttribute('uv2') || g.getAttribute('uv1'));
+  g.setAttribute('prtUv', g.getAttribute('uv') || g.getAttribute('uv1'));
+  const color = m.color ? new THREE.Vector3(m.color.r, m.color.g, m.color.b) : new THREE.Vector3(1, 1, 1);
+  Object.assign(uniforms, { uNormalMap: { value: nm || blank }, uHasNormalMap: { value: !!nm },
+    uNormalScale: { value: nm ? m.normalScale.x : 1 }, uColor: { value: color },
+    uMap: { value: m.map || blank }, uHasMap: { value: !!m.map } });
+  return { DIRECTIONAL: 1 };
+}
+
+/** The page for glossy exports (main.js hands over): lighting JSON, yaw about +Y, lobe=texel,
+ *  shade=directional (the per-pixel normal map and the cosine lobe). */
 export async function glossyPage(renderer, gltf, meshes, { q, state, setupCamera }) {
   const prt = await loadGlossyData(gltf, meshes[0]);
-  const table = createGlossyTable(prt), perPixel = q.get('lobe') !== 'texel';
+  const table = createGlossyTable(prt), perPixel = q.get('lobe') !== 'texel', directional = q.get('shade') === 'directional';
   const light = await (await fetch(q.get('light') || 'light.json')).json();
   const texel = prt.info.sample_layout === 'texel', exposure = +(q.get('exposure') || 1);
-  meshes.forEach((m) => { m.material = texel ? createGlossyTexelMaterial(m, prt, { exposure, table, perPixel })
+  meshes.forEach((m) => { m.material = texel ? createGlossyTexelMaterial(m, prt, { exposure, table, perPixel, directional })
     : createGlossyVertexMaterial(m, prt, { exposure, table }); });
   const scene = new THREE.Scene();
   scene.add(gltf.scene);
@@ -359,7 +433,8 @@ export async function glossyPage(renderer, gltf, meshes, { q, state, setupCamera
   render();
   controls.addEventListener('change', render);
   document.getElementById('info').textContent = `glossy ${prt.info.brdf.model}${prt.info.brdf.per_row ? ' (per-row glTF lobes)' : ''}, ` +
-    `K=${prt.info.clusters} P=${prt.info.components} order=${order}, lobe per ${texel ? (perPixel ? 'pixel' : 'texel') : 'vertex'}`;
-  Object.assign(state, { ready: true, camera, renderer, glossy: prt.info.brdf.model,
+    `K=${prt.info.clusters} P=${prt.info.components} order=${order}, ` +
+    (directional ? 'directional (normal map per pixel, cosine lobe)' : `lobe per ${texel ? (perPixel ? 'pixel' : 'texel') : 'vertex'}`);
+  Object.assign(state, { ready: true, camera, renderer, glossy: prt.info.brdf.model, directional,
     cameraWorld: camera.matrixWorld.toArray(), projectionInverse: camera.projectionMatrixInverse.toArray() });
 }

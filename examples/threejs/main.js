@@ -174,7 +174,7 @@ async function daylightPage(renderer, gltf, meshes) {
 // terms (default: the file's suggestion, 200; terms=all keeps every term); workers=W Web Workers
 // share each frame (default 1).
 async function cubeMapPage(renderer, gltf, meshes) {
-  const { createCubeMapPrt, loadEnvironment, rowMajor } = await import('./cubemap.js');
+  const { createCubeMapPrt, loadEnvironment, rowMajor, withEmission } = await import('./cubemap.js');
   const info = meshes[0].geometry.userData.prtkit;
   const img = await loadEnvironment(q.get('env') || 'env.hdr');
   const t = q.get('terms'), suggested = info.wavelet ? info.wavelet.light_terms_suggested || null : null;
@@ -202,10 +202,12 @@ async function cubeMapPage(renderer, gltf, meshes) {
   describe();
   Object.assign(state, {
     ready: true, camera, renderer, yaw, cubemap: prt, error: prt.error,
-    // The page's frame E (rows x 3, before albedo) under the environment turned by `yaw` about +Y.
+    // The page's frame E (rows x 3, before albedo) under the environment turned by `yaw` about +Y,
+    // and `rows`, what the page draws from it: E + the emitters' constant light (E without emitters).
     async pixelFrame(a, termsOverride) {
       const r = await prt.relighter.frame(0, turn(a), termsOverride === undefined ? prt.terms : termsOverride);
-      return { E: Array.from(r.E), projectMs: r.projectMs, productMs: r.productMs };
+      return { E: Array.from(r.E), rows: Array.from(withEmission(r.E, prt.emission)), projectMs: r.projectMs,
+        productMs: r.productMs };
     },
     async setYaw(a) { prt.request(turn(a)); await prt.settled(); render(); },
   });

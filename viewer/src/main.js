@@ -29,7 +29,7 @@ const $ = (id) => document.getElementById(id);
 const ui = {
   canvas: $('view'), info: $('info'), mode: $('mode'), exposure: $('exposure'), exposureValue: $('exposure-value'),
   tonemap: $('tonemap'), env: $('env'), file: $('file'), background: $('background'), reset: $('reset-light'),
-  frame: $('frame-time'), perPixel: $('per-pixel'), message: $('message'), drop: $('drop'), legend: $('legend'),
+  frame: $('frame-time'), perPixel: $('per-pixel'), directional: $('directional'), message: $('message'), drop: $('drop'), legend: $('legend'),
   terms: $('terms'), termsRow: $('terms-row'), termsMax: $('terms-max'), fileRow: $('file-row'),
 };
 
@@ -302,6 +302,8 @@ async function loadScene() {
   ui.perPixel.parentElement.hidden = !S.glossy;
   ui.perPixel.disabled = !S.perPixelPossible;
   ui.perPixel.checked = S.perPixelPossible;
+  ui.directional.parentElement.hidden = !S.directionalPossible;
+  ui.directional.checked = false;
   ui.info.textContent = loaded.info;
   ui.env.innerHTML = '';
   scene.envs.forEach((e, i) => ui.env.add(new Option(e.name, String(i))));
@@ -494,6 +496,7 @@ function installInteraction() {
   ui.tonemap.addEventListener('change', () => setToneMap(ui.tonemap.value));
   ui.background.addEventListener('change', () => { S.showBackground = ui.background.checked; });
   ui.perPixel.addEventListener('change', () => { meshMat.uniforms.uPerPixel.value = ui.perPixel.checked; });
+  ui.directional.addEventListener('change', () => { meshMat.uniforms.uDirectional.value = ui.directional.checked; });
   ui.terms.addEventListener('change', () => {
     if (!S.pixel) return;
     const v = ui.terms.value.trim(), n = parseInt(v, 10);
@@ -548,6 +551,12 @@ function installHook() {
       if (on && !S.perPixelPossible) throw new Error('per-pixel glossy needs more varyings than this GPU has (or a glossy bundle)');
       meshMat.uniforms.uPerPixel.value = !!on; ui.perPixel.checked = !!on; renderFrame();
     },
+    setDirectional(on) {
+      if (on && !S.directionalPossible) throw new Error('the directional option needs a glossy SH texel bundle of a normal-mapped scene (prtkit view BUNDLE --mesh SCENE)');
+      if (S.directionalPossible) meshMat.uniforms.uDirectional.value = !!on;
+      ui.directional.checked = !!on; renderFrame();
+    },
+    directionalPossible: () => !!S.directionalPossible,
     setBackground(on) { S.showBackground = !!on; ui.background.checked = !!on; renderFrame(); },
     setLightCoeffs(c) { if (c.length !== 3 * S.n2) throw new Error(`need ${3 * S.n2} numbers`); S.light = Float64Array.from(c); updateLighting(); renderFrame(); },
     lightCoeffs: () => Array.from(S.light),

@@ -28,7 +28,7 @@ import { texelDummies } from './texels.js';
 const WRAPS = { repeat: THREE.RepeatWrapping, clamp: THREE.ClampToEdgeWrapping, mirror: THREE.MirroredRepeatWrapping };
 // Uniforms that differ between the materials of one bundle; all others are shared objects.
 const PER_MATERIAL = ['uBaseColor', 'uAlbedoTex', 'uHasTex', 'uAlphaMode', 'uAlpha', 'uAlphaCutoff', 'uEmissive',
-  'uEmissiveTex', 'uHasEmissiveTex'];
+  'uEmissiveTex', 'uHasEmissiveTex', 'uNormalTex', 'uHasNormalTex', 'uNormalScale'];
 const ALPHA_MODES = { OPAQUE: 0, MASK: 1, BLEND: 2 };
 
 // The array holding texture image i (v2 "texture_<i>"; a legacy "texture" serves as image 0).
@@ -101,11 +101,14 @@ export function vertexColourFactor({ legacy, materials }, glossy, albedo, colors
   return colors || new Float32Array(3 * V).fill(1);
 }
 
-// Faces sorted (stably) by material: {index: Uint32Array(3F), groups: [{start, count, materialIndex}]}
-// with start/count in index units (three.js BufferGeometry.addGroup).
+// Faces sorted (stably) by material: {index: Uint32Array(3F), groups: [{start, count, materialIndex}],
+// order: Uint32Array(F), the bundle face drawn in each sorted slot} with start/count in index units
+// (three.js BufferGeometry.addGroup).
 export function groupFacesByMaterial(faces, faceMaterial, M) {
   const F = faces.length / 3;
-  if (!faceMaterial || M === 1) return { index: faces, groups: [{ start: 0, count: 3 * F, materialIndex: 0 }] };
+  if (!faceMaterial || M === 1) {
+    return { index: faces, groups: [{ start: 0, count: 3 * F, materialIndex: 0 }], order: Uint32Array.from({ length: F }, (_, f) => f) };
+  }
   if (faceMaterial.length !== F) throw new Error(`face_material has ${faceMaterial.length} entries for ${F} faces`);
   const counts = new Uint32Array(M);
   for (let f = 0; f < F; f++) {
@@ -118,12 +121,13 @@ export function groupFacesByMaterial(faces, faceMaterial, M) {
     next[m] = s;
     if (counts[m]) groups.push({ start: 3 * s, count: 3 * counts[m], materialIndex: m });
   }
-  const index = new Uint32Array(3 * F);
+  const index = new Uint32Array(3 * F), order = new Uint32Array(F);
   for (let f = 0; f < F; f++) {
-    const o = 3 * next[faceMaterial[f]]++;
+    const slot = next[faceMaterial[f]]++, o = 3 * slot;
+    order[slot] = f;
     index[o] = faces[3 * f]; index[o + 1] = faces[3 * f + 1]; index[o + 2] = faces[3 * f + 2];
   }
-  return { index, groups };
+  return { index, groups, order };
 }
 
 // An sRGB base-colour image (H x W x 3 uint8, row 0 = top) as an SRGB8_ALPHA8 texture, mipmapped,
@@ -145,6 +149,24 @@ export function albedoTexture(rgb, W, H, wrap, alpha = null) {
   return tex;
 }
 
+// A tangent-space normal map (H x W x 3 uint8 linear codes (n + 1) / 2, row 0 = top) as an RGBA8
+// texture read as stored (no sRGB decoding), bilinear at level 0 (no mipmaps), as the CPU's
+// prtkit.mesh.normal_maps.tangent_space_normals samples it, with the map's wrap modes.
+export function normalMapTexture(rgb, W, H, wrap) {
+  const rgba = new Uint8Array(W * H * 4);
+  for (let i = 0; i < W * H; i++) {
+    rgba[4 * i] = rgb[3 * i]; rgba[4 * i + 1] = rgb[3 * i + 1]; rgba[4 * i + 2] = rgb[3 * i + 2]; rgba[4 * i + 3] = 255;
+  }
+  const tex = new THREE.DataTexture(rgba, W, H, THREE.RGBAFormat, THREE.UnsignedByteType);
+  tex.colorSpace = THREE.NoColorSpace;
+  tex.flipY = false;
+  tex.minFilter = THREE.LinearFilter; tex.magFilter = THREE.LinearFilter;
+  tex.generateMipmaps = false;
+  tex.wrapS = WRAPS[wrap[0]]; tex.wrapT = WRAPS[wrap[1]];
+  tex.needsUpdate = true;
+  return tex;
+}
+
 // The 1 x 1 white sRGB placeholder every unused material sampler holds (never an incompatible format).
 const placeholder = (() => { let t = null; return () => t || (t = albedoTexture(new Uint8Array([255, 255, 255]), 1, 1, ['clamp', 'clamp'])); })();
 
@@ -154,7 +176,8 @@ const placeholder = (() => { let t = null; return () => t || (t = albedoTexture(
  * uniforms of shaders/common.js (material alpha and emission, placeholders) and
  * shaders/emission.js (the rows' constant emitter light, `emission`, R x 3: a row-indexed
  * RGBA32F data texture; texel bundles look its rows up through the dilated index map).
- * Glossy bundles add no row term (prtkit.render adds `emission` to diffuse bundles only).
+ * Glossy bundles shade exit radiance (the albedo inside the BRDF): their rows' term is uploaded as
+ * albedo x emission, the Lambertian light of the emitters (prtkit.relight.terms.emission_exit_radiance).
  */
 export async function attachMaterialData(b, base) {
   const mats = b.sceneMats.materials;
@@ -168,11 +191,31 @@ export async function attachMaterialData(b, base) {
     uHasRowEmission: { value: false }, uRowEmission: { value: dataTexture(b.renderer, new Float32Array(4), 4, 'float') },
     uRowIndexMap: { value: b.texel ? b.texel.indexTex : texelDummies().intTex },
   });
-  if (b.glossy || !b.A.emission) return;
+  if (!b.A.emission) return;
   const em = await b.get('emission'), R = em.length / 3, rgba = new Float32Array(4 * R);
-  for (let r = 0; r < R; r++) { rgba[4 * r] = em[3 * r]; rgba[4 * r + 1] = em[3 * r + 1]; rgba[4 * r + 2] = em[3 * r + 2]; }
+  const a = b.glossy ? b.arrays.albedo : null;   // glossy: the row's albedo (R x 3) times its emission
+  for (let r = 0; r < R; r++) {
+    for (let c = 0; c < 3; c++) rgba[4 * r + c] = a ? a[3 * r + c] * em[3 * r + c] : em[3 * r + c];
+  }
   u.uRowEmission.value = dataTexture(b.renderer, rgba, 4, 'float');
   u.uHasRowEmission.value = true;
+}
+
+// The sun's shadow map (timeofday/sunlight.js) is drawn by three.js's own depth material, which
+// knows nothing of our shaders: for a MASK material it is told the coverage through the two
+// properties it copies from the material it stands for, `map` (our base-colour texture, whose A
+// is the alpha plane) and `alphaTest` (it discards where map.a < alphaTest).  Our test is
+// alpha x T.a < cutoff, i.e. T.a < cutoff / alpha; an untextured MASK material is all hole or
+// all solid (the white placeholder, A = 1).  The depth pass samples at the texture's transform
+// applied to `uv`: (u, 1 - v), as our shaders look it up.  RawShaderMaterial ignores both
+// properties in its own pass (three adds no chunks to raw shaders).
+function shadowCoverage(mat, m, tex) {
+  if (m.alphaMode !== 1 || !(m.alphaCutoff > 0)) return;
+  const map = tex || placeholder();
+  map.offset.set(0, 1);
+  map.repeat.set(1, -1);
+  mat.map = map;
+  mat.alphaTest = m.alpha > 0 ? m.alphaCutoff / m.alpha : 2;
 }
 
 // One RawShaderMaterial per scene material.  `base` (material 0) carries every uniform; the
@@ -213,6 +256,13 @@ export function buildMaterials(base, { materials }, images) {
       mat.uniforms.uHasEmissiveTex.value = !!etex;
       if (etex) mat.uniforms.uEmissiveTex.value = etex;
     }
+    if (mat.uniforms.uNormalTex && m.normalMap) {   // the directional option (scenes/sh-texel-glossy.js)
+      const nm = m.normalMap, im = nm.texture ? images[nm.texture] : null;
+      mat.uniforms.uHasNormalTex.value = !!im;
+      mat.uniforms.uNormalScale.value = nm.scale;
+      if (im) mat.uniforms.uNormalTex.value = normalMapTexture(im.data, im.W, im.H, nm.wrap);
+    }
+    shadowCoverage(mat, m, tex);
     mat.side = m.doubleSided ? THREE.DoubleSide : THREE.FrontSide;
     return mat;
   });

@@ -1,36 +1,58 @@
 """Rays through alpha-masked and blended surfaces: the bake's occlusion and bounce queries with holes.
 
 A MASK material is a hole wherever its coverage is below its cutoff, and a BLEND material lets a
-ray through with probability ``1 - alpha`` (:mod:`prtkit.mesh.alpha` states the rules).  Embree can
-skip such hits inside the traversal with an intersection filter, but embreex (the Python binding
-prtkit uses) exposes no filter callbacks, so the bake **re-traces**: a ray that lands on a hole
-starts again just past it, until it reaches a solid point or leaves the scene (at most
-:data:`MAX_LAYERS` holes per ray, far more than any foliage stack a ray crosses).
+ray through with probability ``1 - alpha`` (:mod:`prtkit.mesh.alpha` states the rules).
 
-Occlusion rays take a cheaper route, because most of them end on solid geometry: the scene is
-split once into its **solid** faces (OPAQUE materials) and its **cut-out** faces (MASK / BLEND).
-One Embree occlusion query against the solid faces settles every ray they block, a second one
-against the cut-out faces frees the rays that miss them all; only the rays left are traced
-through the cut-out faces alone, layer by layer.  A scene whose
-cut-out faces are a small part of it so costs little more than its opaque bake
-(``benchmarks/bench_alpha.py`` measures it).
+**Occlusion rays** (the shadow pass: is anything solid in the way?) take the **filter** route where
+it is available: one Embree 4 occlusion query per ray, in a scene whose cut-out faces (MASK / BLEND
+materials that can have holes) carry an occlusion filter that rejects each hit on a hole inside the
+traversal (:mod:`prtkit.baking.embree_filter`: embreex exposes no filter callbacks, so prtkit binds
+the Embree 4 library embreex ships with ctypes and compiles the callback with numba).  Where that
+library cannot be loaded, :func:`occluded` falls back to the **re-trace** route
+(:func:`occluded_retrace`, logged once): the scene is split into its solid and cut-out faces, one
+occlusion query against the solid faces settles every ray they block, a second one against the
+cut-out faces frees the rays that miss them all, and only the rays left are traced through the
+cut-out faces alone, layer by layer, restarting :data:`RESTART_SCALE` x the scene's diagonal past
+each hole (at most :data:`MAX_LAYERS` holes per ray, far more than any foliage stack a ray crosses).
+:data:`ROUTE` forces the re-trace route (benchmarks, tests).
 
-Determinism: a BLEND decision uses a random number hashed from ``(seed, ray id, layer)``, the ray
-id being ``row * samples + sample``: the same bake gives the same bytes whatever the chunking.
+Both routes block the same rays, with one exception the filter gets right and re-tracing does not:
+a solid cut-out hit closer than the restart distance behind a hole (two cards that cross each
+other) is skipped by the re-trace route (``benchmarks/bench_alpha.py`` counts them: a few rays in a
+million).  ``bench_alpha`` measures the speed (docs/bake.md has the table): the filter route halves
+the masked shadow bake (courtyard 1.19 x its opaque bake, canopy 2.12 x, against 2.57 x and
+4.26 x re-tracing); what is left is Embree's traversal past the holes, not the coverage lookups.
+
+**Closest-hit rays** (bounces: which solid point does the ray reach?) re-trace through the full
+scene (:func:`intersect`): a ray that lands on a hole starts again just past it.
+
+Determinism.  A BLEND decision needs a random number per ray and surface crossed.  Occlusion rays
+(both routes) hash it from ``(seed, ray id, face id)`` (:func:`prtkit.baking.embree_filter.blend_uniform`):
+Embree calls filters in no defined order along a ray, so the number cannot depend on the
+crossing's rank.  Closest-hit rays hash ``(seed, ray id, layer)`` (:func:`uniform`), the layer being
+well defined there.  The ray id is ``row * samples + sample``: the same bake gives the same bytes
+whatever the chunking or the number of threads.
 """
 
 from __future__ import annotations
 
+import hashlib
+import os
+
 import numpy as np
 
 from ..mesh.alpha import holes_at_faces
+from . import embree_filter
+from .embree_filter import MAX_LAYERS, blend_uniform
 
-#: Most holes one ray passes before it is taken as blocked (a hostile scene cannot loop forever).
-MAX_LAYERS = 64
+#: How occlusion rays pass holes: "filter" (Embree 4 occlusion filter where it loads, the default)
+#: or "retrace" (always re-trace; benchmarks and tests compare the two).
+ROUTE = "filter"
 #: Restart distance past a hole, as a fraction of the scene's bounding-box diagonal (as the ray offset).
 RESTART_SCALE = 1e-5
 
-_SPLIT_CACHE: dict[str, tuple] = {}
+_SPLIT_CACHE: dict[tuple, tuple] = {}
+_FILTER_CACHE: dict[tuple, object] = {}
 
 
 def ray_ids(start: int, n_rows: int, samples: int, traced: np.ndarray) -> np.ndarray:
@@ -52,9 +74,16 @@ def uniform(seed: int, ids: np.ndarray, layer: int) -> np.ndarray:
     return (z >> np.uint64(11)).astype(np.float64) * (1.0 / 9007199254740992.0)
 
 
+def _geometry_key(scene) -> tuple:
+    """What the cached split and filtered scenes depend on: the geometry (``scene.key``, the mesh
+    hash) and which faces are cut-outs - the same mesh may carry other materials in the same process."""
+    return scene.key, hashlib.blake2b(np.packbits(scene.cutout_faces).tobytes(), digest_size=16).hexdigest()
+
+
 def _split_scenes(scene):
     """``(solid Embree scene or None, cut-out Embree scene, cut-out face ids (K,) int64)``, cached per process."""
-    hit = _SPLIT_CACHE.get(scene.key)
+    key = _geometry_key(scene)
+    hit = _SPLIT_CACHE.get(key)
     if hit is not None:
         return hit
     from embreex import rtcore_scene as rtcs
@@ -72,7 +101,7 @@ def _split_scenes(scene):
     solid_ids = np.flatnonzero(~cut)
     out = (build(solid_ids) if solid_ids.size else None, build(cut_ids), cut_ids)
     _SPLIT_CACHE.clear()
-    _SPLIT_CACHE[scene.key] = out
+    _SPLIT_CACHE[key] = out
     return out
 
 
@@ -109,11 +138,36 @@ def intersect(scene, es, o: np.ndarray, w: np.ndarray, ids: np.ndarray, seed: in
     return r
 
 
-def occluded(scene, o: np.ndarray, w: np.ndarray, ids: np.ndarray, seed: int) -> np.ndarray:
+def occluded(scene, o: np.ndarray, w: np.ndarray, ids: np.ndarray, seed: int, threads: int = 1) -> np.ndarray:
     """(N,) int: -1 where nothing solid is in the way, else 0 (Embree's ``OCCLUDED`` convention).
 
-    The solid faces answer first with one occlusion query; the rays they leave free are traced
-    through the cut-out faces alone (see the module docstring).
+    One filtered Embree 4 occlusion query per ray (:mod:`prtkit.baking.embree_filter`) where the
+    library loads, else :func:`occluded_retrace`; both give the same answer for every ray, but for
+    a solid cut-out hit closer than the restart distance behind a hole, which only the filter sees.
+    o, w : (N, 3) float32 origins and unit directions; ids : (N,) uint64 ray ids (:func:`ray_ids`).
+    """
+    fs = filtered_scene(scene) if ROUTE == "filter" else None
+    if fs is None:
+        return occluded_retrace(scene, o, w, ids, seed)
+    return fs.occluded(o, w, ids, seed, scene.materials, scene.uvs, threads=threads)
+
+
+def filtered_scene(scene):
+    """The scene's :class:`~prtkit.baking.embree_filter.FilteredScene` (cached per process), or None."""
+    key = _geometry_key(scene) + (os.getpid(),)       # a forked worker builds its own (its own device)
+    if key in _FILTER_CACHE:
+        return _FILTER_CACHE[key]
+    fs = embree_filter.filtered_scene(scene.positions, scene.faces, scene.cutout_faces)
+    _FILTER_CACHE.clear()
+    _FILTER_CACHE[key] = fs
+    return fs
+
+
+def occluded_retrace(scene, o: np.ndarray, w: np.ndarray, ids: np.ndarray, seed: int) -> np.ndarray:
+    """(N,) int: -1 where nothing solid is in the way, else 0 (Embree's ``OCCLUDED`` convention).
+
+    The re-trace route: the solid faces answer first with one occlusion query; the rays they leave
+    free are traced through the cut-out faces alone, layer by layer (see the module docstring).
     """
     solid, cut_es, cut_ids = _split_scenes(scene)
     out = np.full(len(o), -1, dtype=np.int64)
@@ -133,8 +187,10 @@ def occluded(scene, o: np.ndarray, w: np.ndarray, ids: np.ndarray, seed: int) ->
     for layer in range(MAX_LAYERS + 1):
         if todo.size == 0:
             break
-        through = holes_at_faces(scene.materials, scene.faces, scene.uvs, cut_ids[prim[todo]], u[todo], v[todo],
-                                 uniform(seed, ids[free[todo]], layer))
+        face = cut_ids[prim[todo]]
+        # BLEND: the number of (ray, face), as the filter route draws it (order-free along the ray)
+        through = holes_at_faces(scene.materials, scene.faces, scene.uvs, face, u[todo], v[todo],
+                                 blend_uniform(seed, ids[free[todo]], face))
         out[free[todo[~through]]] = 0
         todo = todo[through]
         if todo.size == 0 or layer == MAX_LAYERS:

@@ -5,7 +5,8 @@ Both run once the ray passes are done, on the total transfer and on ``transfer_d
 filtered), in float64, and the result is stored as float32 like any transfer:
 
 1. :func:`prtkit.baking.denoise.denoise_rows` (``denoise`` levels > 0): noise within each chart;
-   its visibility guide is the shadowed transfer's visible fraction (diffuse bakes);
+   its visibility guide is the shadowed transfer's visible fraction (diffuse bakes), its prior the
+   unshadowed transfer of each texel's normal (diffuse SH bakes: the filter never blurs it);
 2. :func:`prtkit.baking.stitch.stitch_rows` (``stitch_seams``): agreement across the seams between
    charts, which the denoiser never crosses.
 
@@ -62,13 +63,18 @@ def filter_texel_transfer(rows, mesh, opts, transfer, direct):
     parts = [transfer] if direct is None else [transfer, direct]
     x = np.concatenate([np.asarray(a, dtype=np.float64).reshape(R, -1) for a in parts], axis=1)
     if opts.denoise:
-        from .denoise import denoise_rows, visibility_guide
+        from .denoise import denoise_rows, unshadowed_transfer, visibility_guide
 
-        guide = var = None
+        guide = var = prior = None
         shadowed = transfer if direct is None else direct
         if not opts.glossy and shadowed.shape[1] == 1:
             guide, var = visibility_guide(shadowed, opts.basis == "sh", opts.samples)
-        x, meta["denoise"] = denoise_rows(x, rows, opts.denoise, guide, var)
+        if not opts.glossy and opts.basis == "sh":
+            # every channel of the transfer and of the direct transfer has the same prior
+            n2 = transfer.shape[-1]
+            u = unshadowed_transfer(rows.samples.normals, int(round(n2 ** 0.5)))
+            prior = np.tile(u, (1, x.shape[1] // n2))
+        x, meta["denoise"] = denoise_rows(x, rows, opts.denoise, guide, var, prior)
     if opts.stitch_seams:
         from ..atlas.seams import seam_edges
         from .stitch import stitch_rows

@@ -189,6 +189,108 @@ def _exact_among_kernel(X, means, bases_t, cand, cur, labels, err):
         labels[i], err[i] = bk, be
 
 
+#: Width of the float32 screen's basis registers (:func:`_screen_among_kernel`): bases with at
+#: most this many rows are zero-padded to it; larger P decide in float64 directly.
+SCREEN_P = 8
+#: Unit roundoff of float32 plus that of float64 (the exact kernel's own rounding).
+_U = 2.0 ** -24 + 2.0 ** -53
+
+
+def screen_bound_coefficient(D: int, P: int = SCREEN_P) -> float:
+    """``gamma`` of the float32 screen's error bound (see :func:`_screen_among_kernel`).
+
+    First-order forward error of ``e = ||r||^2 - ||B r||^2`` evaluated in float32 from float32
+    copies of x, mu and B (P <= SCREEN_P rows): the sum of squares of D terms (D u ||r||^2), the P
+    dot products (D u ||r|| each, so 2 D sqrt(P) u ||r||^2 in ||w||^2), their sum of squares
+    (P u ||r||^2) and the rounded basis (2 sqrt(P) u ||r||^2), plus 2 for the final subtraction
+    and conversion; doubled to cover second-order terms.  The terms from rounding x, mu and
+    ``x - mu`` are bounded separately (``4 u S ||r||``, S = ||x|| + ||mu|| + ||r||).
+    """
+    sp = np.sqrt(P)
+    return 2.0 * _U * (D * (1.0 + 2.0 * sp) + 2.0 * sp + P + 2.0)
+
+
+@numba.njit(cache=True, nogil=True, fastmath=True, inline="always")
+def _screen_distance(X, i, means32, bases32_t, k, D):
+    """float32 ``(||r||^2, ||B_k r||^2)`` for row i and cluster k, ``r = x - mu_k``; the basis is
+    zero-padded to 8 rows, held in eight scalar accumulators (so they stay in registers)."""
+    w0 = w1 = w2 = w3 = w4 = w5 = w6 = w7 = np.float32(0.0)
+    rr = np.float32(0.0)
+    for d in range(D):
+        rd = np.float32(X[i, d]) - means32[k, d]
+        rr += rd * rd
+        w0 += rd * bases32_t[k, d, 0]
+        w1 += rd * bases32_t[k, d, 1]
+        w2 += rd * bases32_t[k, d, 2]
+        w3 += rd * bases32_t[k, d, 3]
+        w4 += rd * bases32_t[k, d, 4]
+        w5 += rd * bases32_t[k, d, 5]
+        w6 += rd * bases32_t[k, d, 6]
+        w7 += rd * bases32_t[k, d, 7]
+    ww = w0 * w0 + w1 * w1 + w2 * w2 + w3 * w3 + w4 * w4 + w5 * w5 + w6 * w6 + w7 * w7
+    return rr, ww
+
+
+@numba.njit(cache=True, nogil=True, fastmath=True)
+def _screen_among_kernel(X, means32, bases32_t, mnorm, cand, cur, gamma, labels, unsure):
+    """float32 screen of :func:`_exact_among_kernel`: the nearest candidate, and whether it is certain.
+
+    For each row, ``e_k = ||r||^2 - ||B_k r||^2`` (``r = x - mu_k`` directly, no cancellation of
+    ||x||^2) of every distinct candidate in ``cand[i]`` and ``cur[i]`` is evaluated in float32
+    with the forward-error bound
+
+        delta_k = gamma ||r||^2 + 4 u S ||r|| + 4 u^2 S^2,   S = ||x|| + ||mu_k|| + ||r||,
+
+    (gamma from :func:`screen_bound_coefficient`, u the unit roundoff; it also covers the
+    exact kernel's float64 rounding).  If the screened best b satisfies ``e_b + delta_b <
+    e_k - delta_k`` for every other candidate k, the float64 distances are strictly ordered the
+    same way, so the exact kernel would choose b too: ``labels[i] = b``, ``unsure[i] = False``.
+    Otherwise ``unsure[i] = True`` and the caller decides that row exactly.  The screen never
+    decides a near-tie, so the labels are those of the exact kernel, bit for bit.
+    """
+    n, D = X.shape
+    c = cand.shape[1]
+    u = 2.0 ** -24
+    ev = np.empty(c + 1, np.float64)
+    dv = np.empty(c + 1, np.float64)
+    ks = np.empty(c + 1, np.int64)
+    for i in range(n):
+        xn = 0.0
+        for d in range(D):
+            xn += np.float64(X[i, d]) * np.float64(X[i, d])
+        xn = np.sqrt(xn)
+        m = 0
+        for t in range(c + 1):
+            k = np.int64(cur[i]) if t == c else np.int64(cand[i, t])
+            if k < 0:
+                continue
+            dup = False
+            for v in range(m):
+                if ks[v] == k:
+                    dup = True
+            if dup:
+                continue
+            rr32, ww32 = _screen_distance(X, i, means32, bases32_t, k, D)
+            rr = np.float64(rr32)
+            rn = np.sqrt(rr)
+            S = xn + mnorm[k] + rn
+            ks[m] = k
+            ev[m] = rr - np.float64(ww32)
+            dv[m] = gamma * rr + 4.0 * u * S * rn + 4.0 * u * u * S * S
+            m += 1
+        b = 0
+        for v in range(1, m):
+            if ev[v] < ev[b]:
+                b = v
+        hi = ev[b] + dv[b]
+        sure = True
+        for v in range(m):
+            if v != b and not (hi < ev[v] - dv[v]):
+                sure = False
+        labels[i] = ks[b]
+        unsure[i] = not sure
+
+
 class SubspaceDistances:
     """Precomputed stacked matrices for fast subspace distances.
 
@@ -226,6 +328,16 @@ class SubspaceDistances:
         self.A = np.ascontiguousarray(np.concatenate([means - v, np.swapaxes(bases, 0, 1).reshape(K * P, D)]).T
                                       .astype(self.dtype))
         self.const = (np.einsum("kd,kd->k", means, means) - np.einsum("kp,kp->k", c, c)).astype(self.dtype)
+        self._screen = None                    # float32 copies for assign_among, made on first use
+
+    def _screen_arrays(self):
+        """``(means32 (K, D), bases32_t (K, D, SCREEN_P) zero-padded, |mu_k| (K,), gamma)``."""
+        if self._screen is None:
+            bt = np.zeros((self.K, self.D, SCREEN_P), dtype=np.float32)
+            bt[:, :, :self.P] = self.bases_t
+            self._screen = (self.means.astype(np.float32), bt, np.sqrt(np.einsum("kd,kd->k", self.means, self.means)),
+                            screen_bound_coefficient(self.D))
+        return self._screen
 
     def block_rows(self, block_bytes: int | None = None) -> int:
         if block_bytes is None:
@@ -289,20 +401,46 @@ class SubspaceDistances:
         parallel.for_each_block(N, self.block_rows(block_bytes), work)
         return (cand, ends) if return_ends else cand
 
-    def assign_among(self, X: np.ndarray, cand: np.ndarray, current: np.ndarray):
+    def assign_among(self, X: np.ndarray, cand: np.ndarray, current: np.ndarray, errors: bool = True):
         """Exact (float64) nearest subspace of each row among ``cand (N, c)`` and ``current (N,)``.
 
-        Returns ``(labels (N,) int32, err (N,) float64)``; a row never leaves its current cluster
-        for a worse one.
+        Returns ``(labels (N,) int32, err (N,) float64 or None)``; a row never leaves its current
+        cluster for a worse one.  For P <= ``SCREEN_P`` a float32 screen
+        (:func:`_screen_among_kernel`, about twice as fast) decides every row whose nearest
+        candidate is certain under its error bound; the rest (near-ties, ~0.3 % of the rows on
+        the 1M-vertex ogre) go through the float64 kernel, so the labels are the float64 kernel's
+        bit for bit.  ``errors``: also return each row's float64 distance to its chosen cluster
+        (the float64 kernel evaluated on that one candidate: the same bytes as over the list).
         """
         N = X.shape[0]
         labels = np.empty(N, dtype=np.int32)
-        err = np.empty(N, dtype=np.float64)
+        err = np.empty(N, dtype=np.float64) if errors else None
         cur = np.asarray(current, dtype=np.int64)
+        screen = self._screen_arrays() if 0 < self.P <= SCREEN_P else None
 
         def work(s, e):
-            _exact_among_kernel(np.ascontiguousarray(X[s:e]), self.means, self.bases_t, cand[s:e], cur[s:e],
-                                labels[s:e], err[s:e])
+            Xb = np.ascontiguousarray(X[s:e])
+            eb = np.empty(e - s) if err is None else err[s:e]
+            if screen is None:
+                _exact_among_kernel(Xb, self.means, self.bases_t, cand[s:e], cur[s:e], labels[s:e], eb)
+                return
+            unsure = np.empty(e - s, dtype=np.bool_)
+            _screen_among_kernel(Xb, screen[0], screen[1], screen[2], cand[s:e], cur[s:e], screen[3],
+                                 labels[s:e], unsure)
+            rows = np.flatnonzero(unsure)
+            if rows.size:
+                lab, er = np.empty(rows.size, dtype=np.int32), np.empty(rows.size)
+                _exact_among_kernel(np.ascontiguousarray(Xb[rows]), self.means, self.bases_t,
+                                    np.ascontiguousarray(cand[s:e][rows]), cur[s:e][rows], lab, er)
+                labels[s:e][rows] = lab
+                eb[rows] = er
+            if err is not None:
+                sure = np.flatnonzero(~unsure)
+                one = np.ascontiguousarray(labels[s:e][sure, None])
+                er = np.empty(sure.size)
+                _exact_among_kernel(np.ascontiguousarray(Xb[sure]), self.means, self.bases_t, one,
+                                    one[:, 0].astype(np.int64), np.empty(sure.size, dtype=np.int32), er)
+                eb[sure] = er
 
         parallel.for_each_block(N, 1 << 13, work)
         return labels, err

@@ -39,7 +39,9 @@ full-dimensional refit on the final labels (which again cannot increase E).
 
 Speed.  Every heavy step runs on :mod:`prtkit.parallel` workers over fixed blocks of rows or groups of
 clusters, so the bytes do not depend on the thread count.  Between full assignment passes each
-point re-decides exactly among its remembered nearest subspaces.  From ``INCREMENTAL_MIN_ROWS``
+point re-decides exactly among its remembered nearest subspaces (a float32 screen with a
+rigorous error bound decides the clear cases, the float64 kernel the near-ties: the float64
+kernel's labels, bit for bit; :meth:`.assign.SubspaceDistances.assign_among`).  From ``INCREMENTAL_MIN_ROWS``
 rows on (diffuse D), the refit uses per-cluster moments updated by the moved rows only
 (:mod:`.moments`; errors from trailing eigenvalues inside the iterations, the final model refitted
 and measured from the rows), and rows whose short lists are tight get fresh lists every
@@ -57,7 +59,7 @@ import numpy as np
 from ..errors import InputError
 from .assign import SubspaceDistances
 from .seeding import kmeans_plus_plus
-from .moments import ClusterMoments
+from .moments import ClusterMoments, cluster_order
 from .subspace import SCATTER_MAX_DIM, fit_clusters, principal_directions, subspaces_of_scatters
 
 #: Signal dimension above which iterations run in a reduced global-PCA span by default.
@@ -84,6 +86,11 @@ FULL_DATA_ITERATIONS = 30
 #: In that all-rows stage, a full assignment pass (fresh candidate lists) every this many
 #: iterations; in between, the rows with tight lists get fresh ones every iteration (see _run).
 FULL_DATA_CANDIDATE_EVERY = 10
+#: The same, in the all-rows stage after a sub-sampled fit (whose start already is one full pass
+#: against the sample's subspaces).  Measured on the 1M-vertex ogre (30 all-rows iterations):
+#: every 10 (two scheduled passes) 2.2665e-3 in 73.1 CPU-s, every 15 (one) 2.2655e-3 in 68.4,
+#: none 2.2947e-3 in 55.9 (worse than the 2.2800e-3 of the previous configuration).
+FROM_SAMPLE_CANDIDATE_EVERY = 15
 REFRESH_RATIO = 4.0
 
 
@@ -229,9 +236,7 @@ class _State:
         self.refit(range(self.K))
 
     def _index(self):
-        self.order = np.argsort(self.labels, kind="stable")
-        self.sizes = np.bincount(self.labels, minlength=self.K)
-        self.starts = np.concatenate([[0], np.cumsum(self.sizes)])
+        self.order, self.sizes, self.starts = cluster_order(self.labels, self.K)
 
     def members(self, k: int) -> np.ndarray:
         return self.order[self.starts[k]:self.starts[k + 1]]
@@ -516,7 +521,7 @@ class _CandidateLists:
             self._full_pass(dist, Z, xx)
         else:
             self._refresh_tight(dist, Z, xx)
-        new, _ = dist.assign_among(Z, self.cand, labels)
+        new, _ = dist.assign_among(Z, self.cand, labels, errors=False)
         self.force_full = False
         return new, full
 
@@ -815,7 +820,7 @@ def _iterate_from_sample(pb: _Problem, Zf, zzf, labels, size_f: int, m: int, rse
     dist = SubspaceDistances(st.means, st.bases, dtype)
     cand0, ends0 = dist.candidates(Z, zz, n_cand, return_ends=True) if n_cand and K > n_cand else (None, None)
     if cand0 is not None:
-        full_labels, _ = dist.assign_among(Z, cand0, cand0[:, 0])
+        full_labels, _ = dist.assign_among(Z, cand0, cand0[:, 0], errors=False)
     else:
         full_labels, _ = dist.assign(Z, zz)
     st, history, its, converged = _run(Z, zz, full_labels, K, P, iterations=min(pb.iterations, FULL_DATA_ITERATIONS),
@@ -823,7 +828,7 @@ def _iterate_from_sample(pb: _Problem, Zf, zzf, labels, size_f: int, m: int, rse
                                        progress=pb.progress, stage="cpca (all rows)" if P else "vq (all rows)",
                                        energy=pb.energy, offset=pb.out_of_span, candidates=n_cand,
                                        initial_candidates=cand0, incremental=Z.shape[1] <= SCATTER_MAX_DIM,
-                                       full_every=FULL_DATA_CANDIDATE_EVERY,
+                                       full_every=FROM_SAMPLE_CANDIDATE_EVERY,
                                        refresh_ratio=REFRESH_RATIO, initial_ends=ends0)
     del cand0, ends0
     return st, history, its + its_s, converged
@@ -854,8 +859,7 @@ def _cluster_weights(Xc: np.ndarray, labels: np.ndarray, means: np.ndarray, base
     """
     K, P = bases.shape[0], bases.shape[1]
     weights = np.zeros((Xc.shape[0], P))
-    order = np.argsort(labels, kind="stable")
-    starts = np.concatenate([[0], np.cumsum(np.bincount(labels, minlength=K))])
+    order, _, starts = cluster_order(labels, K)
     for k in range(K):
         m = order[starts[k]:starts[k + 1]]
         if m.size and P:

@@ -88,3 +88,33 @@ class ClusterMoments:
 
     def restore(self, snap) -> None:
         self.n, self.ref, self.s, self.M = (a.copy() for a in snap)
+
+
+@numba.njit(cache=True, nogil=True)
+def _counting_order_kernel(labels, K, order, sizes):
+    """Stable counting sort of ``labels`` into ``order``; ``sizes[k]`` = members of cluster k."""
+    for i in range(labels.size):
+        sizes[labels[i]] += 1
+    nxt = np.empty(K, np.int64)
+    acc = 0
+    for k in range(K):
+        nxt[k] = acc
+        acc += sizes[k]
+    for i in range(labels.size):
+        k = labels[i]
+        order[nxt[k]] = i
+        nxt[k] += 1
+
+
+def cluster_order(labels: np.ndarray, K: int):
+    """Rows grouped by cluster: ``(order (N,) int64, sizes (K,) int64, starts (K + 1,) int64)``.
+
+    ``order`` equals ``np.argsort(labels, kind="stable")`` (members of each cluster in ascending
+    row order), computed by one counting pass (O(N), against the sort's O(N log N)); cluster k's
+    members are ``order[starts[k]:starts[k + 1]]``.  ``labels`` must lie in ``[0, K)``.
+    """
+    labels = np.ascontiguousarray(labels)
+    order = np.empty(labels.size, dtype=np.int64)
+    sizes = np.zeros(K, dtype=np.int64)
+    _counting_order_kernel(labels, int(K), order, sizes)
+    return order, sizes, np.concatenate([[0], np.cumsum(sizes)])

@@ -46,10 +46,17 @@ _LIGHTMAP_ONLY = {"date_text": "--date", "tz_text": "--tz", "sun_samples": "--su
 @click.option("--probes", "probes_path", default=None, type=click.Path(dir_okay=False),
               help="A probe grid bundle of the scene (docs/probes.md): written into the glTF as a relightable "
                    "3D-texture grid (extras.prtkit.probes; runtime recipe in docs/engine.md).")
+@click.option("--directional", is_flag=True, default=False,
+              help="Glossy SH texel bundle: add the normal-mapped scene's normal maps (normalTexture, TEXCOORD_2, "
+                   "TANGENT) and extras.prtkit.directional, so an engine shades each pixel with its normal-mapped "
+                   "normal and the cosine lobe (docs/engine.md).")
+@click.option("--mesh", "directional_mesh", default=None, type=click.Path(dir_okay=False),
+              help="--directional: the scene the bundle was baked from (default: the bake's source file).")
 @sun_options
 @sky_options
 def export(input, output, weights, raw, light_target, force, lightmap_times, date_text, tz_text, sun_samples,
-           probes_path, sun_text, when, lat, lon, sun_irradiance, sun_diameter, turbidity, ground_albedo):
+           probes_path, directional, directional_mesh, sun_text, when, lat, lon, sun_irradiance, sun_diameter,
+           turbidity, ground_albedo):
     """Export INPUT for engines.
 
     A bundle (.prt; compressed; diffuse, or glossy SH) becomes glTF 2.0: the mesh (positions, normals,
@@ -75,7 +82,16 @@ def export(input, output, weights, raw, light_target, force, lightmap_times, dat
     """
     out = Path(output)
     src = Path(input)
+    if directional_mesh is not None and not directional:
+        raise InputError("--mesh goes with --directional; add --directional or drop --mesh")
     given = _given(_SUN_PARAMS, _LIGHTMAP_ONLY, {"lightmap_times": "--lightmaps", "probes_path": "--probes"})
+    if directional:
+        bad = [g for g in given] + (["--raw"] if raw else []) + (["--to"] if light_target is not None else [])
+        if bad:
+            raise InputError(f"--directional writes the glossy texel glTF alone; drop {bad[0]}")
+        if src.suffix.lower() == ".json":
+            raise InputError(f"--directional goes with a bundle; '{src}' is lighting JSON")
+        return _export_directional(src, out, weights=weights, force=force, mesh_path=directional_mesh)
     if src.suffix.lower() == ".json":
         if given:
             raise InputError(f"{given[0]} goes with a bundle; '{src}' is lighting JSON")
@@ -115,23 +131,28 @@ def _sun_source(sun_text, when, lat, lon) -> dict:
     return {"time": str(when), "latitude": float(lat), "longitude": float(lon)}
 
 
+def _check_gltf_paths(src: Path, out: Path, force: bool) -> None:
+    """What a glTF export checks before it writes: pygltflib is installed (the base install does not
+    bring it), ``out`` is a .glb / .gltf it may write (and its .bin), ``src`` a readable file."""
+    if importlib.util.find_spec("pygltflib") is None:
+        raise PrtkitError(f"glTF output '{out}': writing glTF needs pygltflib, which this install lacks: "
+                          "pip install pygltflib")
+    if out.suffix.lower() not in (".glb", ".gltf"):
+        raise InputError(f"output '{out}': unknown glTF container '{out.suffix or '(none)'}'; use .glb or .gltf")
+    check_output_path(out, "glTF output", force=force)
+    if out.suffix.lower() == ".gltf":
+        check_output_path(out.with_suffix(".bin"), "glTF buffer", force=force)
+    check_input_file(src, "bundle")
+
+
 def _export_bundle(src: Path, out: Path, *, weights: str, raw: bool, force: bool, sun, sun_source,
                    probes_path=None) -> None:
     """A bundle to glTF (``prtkit export BUNDLE -o NAME.glb``), with its sun when given."""
     from ..bundle import load
     from .gltf import WEBGL_MAX_ATTRIBUTES, _check_sun, check_exportable, export_gltf
 
-    if importlib.util.find_spec("pygltflib") is None:
-        # glTF is written through pygltflib, which the base install does not bring.
-        raise PrtkitError(f"glTF output '{out}': writing glTF needs pygltflib, which this install lacks: "
-                          "pip install pygltflib")
-    if out.suffix.lower() not in (".glb", ".gltf"):
-        raise InputError(f"output '{out}': unknown glTF container '{out.suffix or '(none)'}'; use .glb or .gltf")
     # Every check that can fail runs before anything is written.
-    check_output_path(out, "glTF output", force=force)
-    if out.suffix.lower() == ".gltf":
-        check_output_path(out.with_suffix(".bin"), "glTF buffer", force=force)
-    check_input_file(src, "bundle")
+    _check_gltf_paths(src, out, force)
     b = load(src)
     try:
         check_exportable(b, raw=raw, weights=weights)
@@ -159,6 +180,34 @@ def _export_bundle(src: Path, out: Path, *, weights: str, raw: bool, force: bool
     if n_attr > WEBGL_MAX_ATTRIBUTES:
         click.echo(f"prtkit: warning: {n_attr} vertex attributes exceed the {WEBGL_MAX_ATTRIBUTES} WebGL 2 "
                    "guarantees; compress with fewer components for web engines", err=True)
+
+
+def _export_directional(src: Path, out: Path, *, weights: str, force: bool, mesh_path) -> None:
+    """``prtkit export BUNDLE --directional [--mesh SCENE] -o NAME.glb`` (prtkit.export.directional)."""
+    from ..bundle import load
+    from ..render.directional import load_directional_mesh
+    from .directional import check_directional_exportable, export_directional_gltf
+    from .gltf import check_exportable
+
+    _check_gltf_paths(src, out, force)
+    b = load(src)
+    try:
+        mesh = load_directional_mesh(b, mesh_path, src)
+        check_directional_exportable(b, mesh)
+        check_exportable(b, weights=weights)
+    except BundleKindError as exc:
+        raise BundleKindError(f"bundle '{src}': {exc}") from None
+    info = export_directional_gltf(b, mesh, out, weights=weights, force=force)
+    size = sum(Path(f).stat().st_size for f in info["files"])
+    d = info["directional"]
+    click.echo(f"exported {b.n_rows} texels in a {info['atlas']['width']}x{info['atlas']['height']} atlas, glossy "
+               f"K={info['clusters']} P={info['components']} ({weights}), directional: {len(d['materials'])} "
+               f"normal-mapped material(s), TEXCOORD_{d['texcoord']} + TANGENT -> {', '.join(info['files'])} "
+               f"({size:,} bytes)", err=True)
+    if d["corner_tangent_spread_deg"] > 1.0:
+        click.echo(f"prtkit: warning: the scene's tangent frames differ by up to {d['corner_tangent_spread_deg']:.1f} "
+                   "degrees between the corners of a vertex; TANGENT holds their mean (split those vertices in "
+                   "the scene for exact frames)", err=True)
 
 
 def _load_probes(path, scene):

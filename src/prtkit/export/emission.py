@@ -19,8 +19,10 @@ glTF viewer draws the emitters lit), and ``emission`` carried as data:
 
 The ``extras.prtkit`` block names where the term is: ``"emission": {"attribute": "_PRT_EMISSION"}``
 or ``{"map": "atlas.emission_map"}``, with the recipe as text.  A scene without emitters writes
-none of this.  :func:`irradiance_from_export` is the numpy reference that reloads an export and
-forms its rows' ``T . l + emission``, for tests and engine ports.
+none of this.  :func:`irradiance_from_export` is the numpy reference that reloads an SH export
+and forms its rows' ``T . l + emission``, for tests and engine ports.  Cube-map exports (extras
+version 2) carry the same entry, attribute and map; their reference decoder,
+:meth:`prtkit.export.pixel_runtime.PixelBasisGltf.irradiance`, adds the term the same way.
 """
 
 from __future__ import annotations

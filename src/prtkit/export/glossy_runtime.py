@@ -5,6 +5,9 @@ toward given views: the CPCA rows rebuilt from the cluster layout, the per-frame
 BRDF block (Phong band weights, or the GGX tables with their per-row lobes) applied in each row's
 local frame.  It equals :func:`prtkit.relight.glossy_exit_radiance` of the compressed bundle
 (incident form) to float32 rounding (tests/test_export_glossy.py); engines port it.
+:func:`directional_irradiance_from_export` is the directional option's per-pixel irradiance
+(:mod:`prtkit.export.directional`), equal to :class:`prtkit.render.directional.DirectionalView`'s
+given the pixels' lightmap UVs and normal-mapped normals (tests/test_export_directional.py).
 """
 
 from __future__ import annotations
@@ -216,3 +219,47 @@ def glossy_frame_from_export(path, light, *, camera_position=None, view_dirs=Non
     if "emission" in r:
         out = out + r["albedo"] * r["emission"]
     return np.where((r["cluster"] >= 0)[:, None], out, 0.0)
+
+
+def directional_irradiance_from_export(r, light, lightmap_uvs, normals) -> np.ndarray:
+    """Directional option (``extras.prtkit.directional``, :mod:`prtkit.export.directional`): the
+    transferred irradiance ``E (M, 3)`` float64 of surface points from the file alone.
+
+    Parameters
+    ----------
+    r : dict from :func:`read_glossy_gltf` (a texel export), or a path to one
+    light : (n2, 3) SH lighting (prtkit convention), already rotated
+    lightmap_uvs : (M, 2) the points' lightmap UVs as the file stores them (TEXCOORD_1, glTF's
+        top-left origin), interpolated over their triangles
+    normals : (M, 3) unit shading normals (the recipe's normal-mapped ``n``)
+
+    Each point reads the bilinear stencil of the 4 atlas texels around ``uv * (W, H) - 0.5``
+    (clamped to the atlas; empty texels dropped and the weights renormalised, as the page's
+    shader), mixes their ``L`` and returns ``E_c = sum_i cosine_band_weights[l(i)] y_i(n) L_c,i``
+    (0 where no tap is covered); the pixel's radiance is its base colour times ``E``.
+    """
+    if not isinstance(r, dict):
+        r = read_glossy_gltf(r)
+    info = r["info"]
+    if info.get("sample_layout") != "texel":
+        raise InputError("the directional option reads glossy texel exports (lightmap rows)")
+    d = info.get("directional")
+    order = info["order"]
+    weights = d["cosine_band_weights"] if d else info["brdf"]["cosine_band_weights"]
+    W, H = info["atlas"]["width"], info["atlas"]["height"]
+    uv = np.asarray(lightmap_uvs, np.float64).reshape(-1, 2)
+    n = np.asarray(normals, np.float64).reshape(-1, 3)
+    L = transferred_from_export(r, light)                                    # (W H, 3, n2)
+    fx = np.clip(uv[:, 0] * W - 0.5, 0.0, W - 1.0)
+    fy = np.clip(uv[:, 1] * H - 0.5, 0.0, H - 1.0)
+    x0, y0 = np.floor(fx), np.floor(fy)
+    ax, ay = fx - x0, fy - y0
+    j0, i0 = x0.astype(np.int64), y0.astype(np.int64)
+    j1, i1 = np.minimum(j0 + 1, W - 1), np.minimum(i0 + 1, H - 1)
+    taps = np.stack([i0 * W + j0, i0 * W + j1, i1 * W + j0, i1 * W + j1], axis=1)           # (M, 4)
+    w = np.stack([(1 - ax) * (1 - ay), ax * (1 - ay), (1 - ax) * ay, ax * ay], axis=1)
+    w = np.where((r["cluster"][taps] >= 0) & (w > 0), w, 0.0)
+    ws = w.sum(axis=1, keepdims=True)
+    w = np.where(ws > 0, w / np.where(ws > 0, ws, 1.0), 0.0)
+    c = np.einsum("mk,mkcn->mcn", w, L[taps])                                # the stencil's L
+    return np.einsum("mn,mcn->mc", _sh(order, n) * _banded(weights, order), c)

@@ -12,7 +12,13 @@ section "Cube-map bundles")::
      "rows": R, "channels": C, "frame": ..., "radiometry": ...,
      "cubemap": {"faces": [...], "face_axes": [...], "texel_index": ..., "solid_angle": ...},
      "lighting": {"vector": ..., "rotation": ..., "accessors": {"texel_solid_angle": i}},
-     <storage block>, "atlas": {...} (texel rows)}
+     <storage block>, "atlas": {...} (texel rows), "emission": {...} (scenes with emitters)}
+
+Scenes with emissive materials add, exactly as SH exports do (:mod:`prtkit.export.emission`), the
+bake's constant light of the emitters per row (before albedo): the ``_PRT_EMISSION`` vertex
+attribute or the atlas ``emission_map`` (dilated like ``row_map``), named by the ``emission``
+entry, and exit radiance becomes ``B_p = albedo_p * (E_p + emission_p) + L_e`` with ``L_e`` the
+glTF material's own emission.  Nothing of this is written for a scene without emitters.
 
 Storage blocks (each accessor a plain, non-vertex accessor, little-endian, tightly packed):
 

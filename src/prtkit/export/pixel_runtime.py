@@ -17,11 +17,24 @@ Nothing of the bundle or of prtkit's compressors is used: only the numbers and t
 carries, so this module is what an engine port can be checked against, and the tests check it
 against :meth:`prtkit.Bundle.pixel_basis_irradiance`.  Arithmetic is float64 throughout.
 
+Scenes with emitters (the block's ``emission`` entry, :mod:`prtkit.export.emission`): every row
+adds the bake's constant light of the emissive surfaces, ``emission`` (before albedo, in the
+transfer's units: vertex rows the ``_PRT_EMISSION`` attribute, texel rows the atlas
+``emission_map`` at each row's own texel), so that as for SH exports
+
+    B = albedo * (T . l + emission) + L_e,
+
+``L_e`` the glTF material's own emission (``emissiveFactor`` x ``KHR_materials_emissive_strength``
+x ``emissiveTexture``) at the point.  :meth:`PixelBasisGltf.irradiance` includes the term by
+default (``emission=False``: the transfer product alone); :meth:`PixelBasisGltf.exit_radiance`
+forms ``B`` from a per-row albedo and ``L_e``, the tests check it against
+:meth:`prtkit.Bundle.exit_radiance`.
+
 Example::
 
     scene = read_pixel_basis_gltf("scene.glb")
     l = prtkit.envmap.project_cubemap_basis(env, scene.face_size)      # (6 N^2, 3) texel means
-    E = scene.irradiance(l, light_terms=200)                            # (R, 3), B = albedo * E
+    E = scene.irradiance(l, light_terms=200)                            # (R, 3), B = albedo * E + L_e
     lightmap, covered = scene.lightmap(E)                               # texel rows: (H, W, 3)
 """
 
@@ -126,6 +139,8 @@ class PixelBasisGltf:
         N, 6 N^2, C and R.
     texel_solid_angle : (6 N^2,) float64
         Omega_k from the file.
+    has_emission : bool
+        Whether the file carries the emitters' constant light (its ``emission`` entry).
     """
 
     def __init__(self, doc: dict, blob: bytes, source: str = "glTF file"):
@@ -138,7 +153,7 @@ class PixelBasisGltf:
         if info.get("version") != 2 or info.get("basis") != "cubemap":
             raise FileFormatError(f"{source}: not a cube-map export (extras.prtkit version "
                                   f"{info.get('version')!r}, basis {info.get('basis')!r}); this decoder reads version 2")
-        self.info = info
+        self.info, self.source = info, source
         self.attributes = prim["attributes"]
         self.storage = info["storage"]
         self.layout = info["sample_layout"]
@@ -147,6 +162,7 @@ class PixelBasisGltf:
         self.channels = int(info["channels"])
         self.n_rows = int(info["rows"])
         self.texel_solid_angle = self.array(info["lighting"]["accessors"]["texel_solid_angle"]).astype(np.float64)
+        self.has_emission = "emission" in info
 
     def array(self, index: int | None) -> np.ndarray:
         """Accessor ``index`` of the file (an empty float array for None: an omitted, empty buffer)."""
@@ -155,8 +171,9 @@ class PixelBasisGltf:
         return accessor_array(self.doc, self.blob, index)
 
     # ------------------------------------------------------------------ per frame
-    def irradiance(self, light, *, light_terms: int | None = None) -> np.ndarray:
-        """``E (R, 3)`` float64 per row (bundle row order), ``B = albedo * E``.
+    def irradiance(self, light, *, light_terms: int | None = None, emission: bool = True) -> np.ndarray:
+        """``E (R, 3)`` float64 per row (bundle row order): ``T . l`` plus, where the file carries
+        it, the emitters' constant light; ``B = albedo * E + L_e`` (module docstring).
 
         Parameters
         ----------
@@ -164,13 +181,50 @@ class PixelBasisGltf:
             Mean linear radiance per cube texel (docs/engine.md, "Cube-map bundles").
         light_terms : int >= 1, optional
             Wavelet storage: keep that many lighting terms (area-weighted choice); None: all.
+        emission : bool
+            Add the rows' ``emission`` (:meth:`emission_rows`) when the file has it (default);
+            False gives the transfer product alone (:meth:`prtkit.Bundle.pixel_basis_irradiance`).
         """
         l = np.asarray(light, np.float64)
         if l.shape != (self.n_coeffs, 3) or not np.all(np.isfinite(l)):
             raise InputError(f"light must be a finite ({self.n_coeffs}, 3) texel-mean radiance array, got {l.shape}")
         if light_terms is not None and self.storage != "wavelet":
             raise InputError("light_terms applies to wavelet storage only")
-        return getattr(self, f"_{self.storage}")(l, light_terms)
+        E = getattr(self, f"_{self.storage}")(l, light_terms)
+        if emission and self.has_emission:
+            E = E + self.emission_rows()          # constant: the emitters do not follow the environment
+        return E
+
+    def emission_rows(self) -> np.ndarray:
+        """The emitters' constant light per row, before albedo, ``(R, 3)`` float64 (bundle row
+        order): the ``_PRT_EMISSION`` vertex attribute, or for texel rows the atlas
+        ``emission_map`` at each row's own texel (``row_texels``).  Zeros without emitters."""
+        if not self.has_emission:
+            return np.zeros((self.n_rows, 3))
+        where = self.info["emission"]
+        if self.layout == "texel":
+            at = self.info["atlas"]
+            if where.get("map") != "atlas.emission_map" or "emission_map" not in at:
+                raise FileFormatError(f"{self.source}: its emission entry names no atlas emission_map; "
+                                      "re-export it with prtkit export")
+            em = self.array(at["emission_map"]).reshape(-1, 3)
+            return em[self.array(at["row_texels"]).astype(np.int64)].astype(np.float64)
+        name = where.get("attribute")
+        if name not in self.attributes:
+            raise FileFormatError(f"{self.source}: the emission attribute {name!r} is not on the primitive; "
+                                  "re-export it with prtkit export")
+        return self.array(self.attributes[name]).reshape(-1, 3).astype(np.float64)
+
+    def exit_radiance(self, light, albedo, emitted=None, *, light_terms: int | None = None) -> np.ndarray:
+        """Exit radiance per row, ``B = albedo * (T . l + emission) + L_e``, ``(R, 3)`` float64.
+
+        ``albedo`` (R, 3) or (3,) is the rows' linear diffuse reflectance and ``emitted`` (R, 3),
+        optional, the rows' own emitted radiance ``L_e`` - both what an engine reads off the
+        glTF material at the point (base colour x texture x COLOR_0; emissiveFactor x strength x
+        emissiveTexture); the file's data give the rest (:meth:`irradiance`).
+        """
+        B = np.asarray(albedo, np.float64) * self.irradiance(light, light_terms=light_terms)
+        return B if emitted is None else B + np.asarray(emitted, np.float64)
 
     def _raw(self, l, _):
         T = self.array(self.info["raw"]["accessors"]["transfer"]).astype(np.float64)
@@ -272,7 +326,9 @@ class PixelBasisGltf:
     def lightmap(self, E) -> tuple[np.ndarray, np.ndarray]:
         """Texel rows: ``E (R, 3)`` scattered into the atlas, ``(H, W, 3)`` float64, and the
         coverage ``(H, W)`` bool, through the file's dilated ``row_map`` (or, for CPCA storage,
-        ``cluster_map`` coverage and ``row_texels`` for the covered texels themselves)."""
+        ``cluster_map`` coverage and ``row_texels`` for the covered texels themselves).  The
+        ``emission_map`` is dilated like the row map, so scattering ``T . l + emission`` per row
+        equals adding the map per texel."""
         if self.layout != "texel":
             raise InputError("lightmap needs a texel export (sample_layout 'texel')")
         at = self.info["atlas"]

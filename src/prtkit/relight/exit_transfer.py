@@ -44,6 +44,21 @@ Per frame the work is the cluster table ``U[k, j] = A_kj l`` (CPCA: K (P+1) prod
 matrices with the lighting) and, per vertex, P multiply-adds of 3R-long exit vectors, one SH
 evaluation of the local view direction and 3 dot products: no per-vertex response rebuild when
 the camera moves (:func:`exit_frame_cpca`).
+
+**Speed** (issue 24; glossy CPCA(256, 8) bunny, V = 34,900, order 5, grey transfer, Phong, R = 26,
+a new camera position every frame; 2-core AMD EPYC benchmark machine, 2 threads, interleaved side
+by side in one process, median of 9 rounds of >= 0.15 s, load average 4.7 from other jobs).  The
+compressed route runs :func:`prtkit.relight.glossy_kernels.exit_shade_fast` (up to eight weights
+per pass over the 3R-long exit vector, on a table padded to whole AVX2 registers):
+
+* previous kernel 27.1 ms, float64 default 19.0 ms (1.43x), ``precision="float32"`` 15.1 ms (1.79x);
+* 1 thread, CPU time (load 13, less load-sensitive): 13.9 ms -> 10.0 ms (float64) -> 7.6 ms (float32).
+
+The same kernels give the incident form's moving-camera frame with the Phong response formed in
+the row loop (:func:`prtkit.relight.glossy_kernels.glossy_cpca_camera`): 56.5 ms -> 20.3 ms
+(float64, 2.8x) -> 17.1 ms (float32).  Scaled to the quiet run of benchmarks/bench_relight.py
+(load 1.5: exit 14.87 ms, incident 26.63 ms) these ratios put the float64 exit form near 10.4 ms,
+float32 near 8.3 ms, and the incident form near 9.5 ms (projections, not measurements).
 """
 
 from __future__ import annotations
@@ -60,6 +75,7 @@ from ..sh import recurrence_tables
 from ..sh.basis_numba import basis_at
 from ..brdf.model import BRDF
 from .kernel_rows import split_rows, store_glossy
+from .glossy_kernels import exit_shade_fast
 from ..brdf.response import build_response, normalised_normals
 from ..brdf.lobes import cosine_lobe
 from ..brdf.vertex_rotation import rotate_per_vertex
@@ -292,12 +308,20 @@ class ExitRelighter:
     kernel : {"numba", "numpy"}
         Compiled table and per-vertex pass, or the numpy reference (same numbers to ~1e-12).
     threads : 1 or 2
+    precision : {"float64", "float32"}
+        Arithmetic of the compiled per-vertex pass of the compressed route
+        (:mod:`.glossy_kernels`): float64 (default, the numpy reference's numbers to ~1e-15) or
+        float32 (about 1.25x faster again per frame, within ~2e-7 of the largest output).
     """
 
-    def __init__(self, bundle, brdf: BRDF, use_compressed: bool, kernel: str = "numba", threads: int = 1):
+    def __init__(self, bundle, brdf: BRDF, use_compressed: bool, kernel: str = "numba", threads: int = 1,
+                 precision: str = "float64"):
         from ..brdf.model import resolve_brdf
+        from .glossy_kernels import PRECISIONS
 
-        self.kernel, self.threads = kernel, threads
+        if precision not in PRECISIONS:
+            raise InputError(f"precision must be 'float64' or 'float32', got {precision!r}")
+        self.kernel, self.threads, self.precision = kernel, threads, precision
         order, C = int(bundle.order), bundle.channels
         n2 = order * order
         self.frames = exit_frames(bundle.sample_normals)
@@ -350,8 +374,11 @@ class ExitRelighter:
         """One frame: ``(V, 3)`` exit radiance with ``albedo``, else ``(irradiance, specular)``."""
         U = self.table(l)
         if self.kernel == "numba":
-            out = exit_shade(self.cluster, self.weights, U, self.frames, self.bm, positions=self.positions,
-                             camera=camera, view_dirs=view_dirs, albedo=albedo, threads=self.threads)
+            kw = dict(positions=self.positions, camera=camera, view_dirs=view_dirs, albedo=albedo, threads=self.threads)
+            if self.use_compressed:      # .glossy_kernels: up to eight weights per pass, float64 or float32
+                out = exit_shade_fast(self.cluster, self.weights, U, self.frames, self.bm, precision=self.precision, **kw)
+            else:
+                out = exit_shade(self.cluster, self.weights, U, self.frames, self.bm, **kw)
             first = out if albedo is not None else out[0]
             if camera is not None and np.isnan(first[:, 0]).any():
                 raise InputError("camera_position coincides with a vertex; move the camera off the surface")
@@ -365,14 +392,15 @@ class ExitRelighter:
 
 
 def choose_exit(bundle, brdf: BRDF, glossy_form, use_compressed: bool, fixed_view: bool, kernel: str,
-                threads: int, *, lobes=None) -> ExitRelighter | None:
+                threads: int, *, lobes=None, precision: str = "float64") -> ExitRelighter | None:
     """The exit-form engine a :class:`prtkit.relight.Relighter` should run, or None (incident form).
 
     ``glossy_form=None`` picks the exit form when the bundle carries a compressed exit form for
     ``brdf`` and the compressed route is used without ``fixed_view``; ``"exit"`` insists (raw
     route: built from the raw transfer); ``"incident"`` declines.  Rows with their own lobes
     (``lobes``, :class:`prtkit.brdf.per_row.RowLobes`) relight in the incident form: the exit form
-    folds one BRDF into every row (None declines, ``"exit"`` is refused).
+    folds one BRDF into every row (None declines, ``"exit"`` is refused).  ``precision`` is
+    :class:`ExitRelighter`'s (``"float64"`` or ``"float32"``).
     """
     if glossy_form not in (None, "exit", "incident"):
         raise InputError(f"glossy_form must be None, 'exit' or 'incident', got {glossy_form!r}")
@@ -394,4 +422,4 @@ def choose_exit(bundle, brdf: BRDF, glossy_form, use_compressed: bool, fixed_vie
             return None
     elif fixed_view:
         raise InputError("fixed_view collapses the incident form; use glossy_form='incident' (or None) with it")
-    return ExitRelighter(bundle, brdf, bool(use_compressed), kernel, threads)
+    return ExitRelighter(bundle, brdf, bool(use_compressed), kernel, threads, precision)

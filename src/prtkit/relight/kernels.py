@@ -26,10 +26,18 @@ in one pass) + 0.07 ms for the write-back, against 0.30 ms for the earlier verte
 Weights are held in one of :data:`WEIGHT_ENCODINGS` (float32, float16, snorm16, snorm8: the glTF
 export's encodings); an snorm weight's per-(cluster, component) decode factor multiplies the
 cluster table once per frame, so the per-vertex loop only converts an integer.  A vertex-order
-variant (each row reading a uint8 cluster id and gathering its table record, no sort and no
-write-back) was measured 2-3 x slower than this cluster-ordered pass at 1M rows (the gather keeps
-the loop scalar), so the cluster order stays.  Frames write into a caller's float32 or float64
-``out`` when given (:func:`check_out`).
+pass vectorised *across* rows (a uint8 cluster id per row, its table record gathered) measured
+2-3 x slower than this cluster-ordered pass at 1M rows; vectorised *within* each row instead
+(:mod:`prtkit.relight.row_order`, P = 8) it is faster from :data:`ROW_LAYOUT_MIN_VERTICES` rows,
+where the cluster order's scatter leaves the cache: :class:`StreamingWeights` ``layout="rows"``
+keeps the weights in row order for it (the Relighter's choice there).  Frames write into a caller's float32 or float64
+``out`` when given (:func:`check_out`).  An albedo constant over each cluster multiplies the
+table instead of being streamed per vertex (any encoding).
+
+Raw transfer is relit from a component-major copy ``(C, n2, V)`` (:func:`diffuse_raw_cm_frame`:
+vectorised across rows, blocks of :data:`RAW_BLOCK`); the cluster table is that same kernel run on
+the K (P+1) cluster vectors (:func:`cluster_table`).  :func:`stream_bound` is the memory-traffic
+floor of a frame: one pass reading the frame's own arrays and writing its output.
 """
 
 from __future__ import annotations
@@ -39,6 +47,7 @@ from numba import njit
 
 from ..parallel import helper_pool as _thread_pool
 from .kernel_rows import split_rows, store_glossy  # noqa: F401  (shared with exit_transfer, glossy_rgb)
+from .row_order import diffuse_rows8, row_table
 
 # ---------------------------------------------------------------------------- cluster tables
 
@@ -113,6 +122,14 @@ def glossy_table_numba(A32: np.ndarray, l: np.ndarray) -> np.ndarray:
 #: Glossy frames do ~30x more work per vertex (P multiply-adds of 3 n2-vectors, then the response
 #: dots), so the second thread pays from far fewer vertices.
 GLOSSY_PARALLEL_MIN_VERTICES = 16_384
+#: Rows from which a P = 8 diffuse CPCA Relighter holds its weights in row order (the row-order
+#: frame, :mod:`prtkit.relight.row_order`) instead of cluster order.  Measured at 992,608 rows
+#: (K = 256, albedo per row, interleaved best of 7 in one process, two threads, shared machine at
+#: load 1.4-1.9), cluster order -> row order: float32 weights 10.3 -> 8.7 ms (float64 out),
+#: 9.5 -> 8.0 ms (float32 out); float16 13.1 -> 8.9 and 12.6 -> 9.5 ms; snorm16 11.9 -> 9.2 and
+#: 9.8 -> 8.7 ms; snorm8 10.5 -> 8.3 and 9.8 -> 8.2 ms.  Below this row count the cluster order's
+#: scatter stays in cache and it is kept (not measured in between).
+ROW_LAYOUT_MIN_VERTICES = 200_000
 #: Vertex count from which a diffuse CPCA frame is split over two threads (each runs a nogil
 #: compiled kernel on half of the vertices).  Below it the thread hand-off costs more than it
 #: saves; measured on the 2-core benchmark machine (benchmarks/bench_relight.py, "threads").
@@ -344,6 +361,36 @@ def _diffuse_table_numba(A, lt, Ec):
                 Ec[k, c, j] = acc
 
 
+def table_rows(A32: np.ndarray) -> np.ndarray:
+    """The cluster vectors ``A32 (C, K, P+1, n2)`` as component-major raw rows ``(C, n2, K (P+1))``
+    float32 (:func:`component_major`), for :func:`cluster_table`; built once per Relighter."""
+    C, K, J, n2 = A32.shape
+    return np.ascontiguousarray(A32.reshape(C, K * J, n2).transpose(0, 2, 1), dtype=np.float32)
+
+
+def cluster_table(A32: np.ndarray, l: np.ndarray, rows: np.ndarray | None = None) -> np.ndarray:
+    """Diffuse cluster table of the compiled frame: ``A32 (C, K, P+1, n2)`` float32, ``l (n2, 3)``
+    -> ``Ec (K, 3, P+1)`` float64 (``Ec[k, c, j] = A[c or 0, k, j] . l[:, c]``, float64 sums).
+
+    With ``rows`` (:func:`table_rows` of ``A32``) the K (P+1) cluster vectors are relit as a
+    component-major raw frame (:func:`diffuse_raw_cm_frame`): 2 x faster than one dot product per
+    (k, c, j) (measured 0.037 ms against 0.078 ms for K = 256, P = 8, order 5, grey, one thread,
+    CPU time); the same values to float64 summation order.
+    """
+    C, K, J, n2 = A32.shape
+    if rows is None:
+        Ec = np.empty((K, 3, J))
+        _diffuse_table_numba(A32, np.ascontiguousarray(l.T), Ec)
+        return Ec
+    E = np.empty((K * J, 3))
+    diffuse_raw_cm_frame(rows, l, out=E)
+    return np.ascontiguousarray(E.reshape(K, J, 3).transpose(0, 2, 1))
+
+
+_ONE_ALBEDO = np.ones((1, 3), np.float32)
+_ONE_ALBEDO_T = np.ones((3, 1), np.float32)
+
+
 #: In-memory encodings of CPCA weights: name -> (bytes per weight, integer range Q or None for
 #: floats); the same encodings as the glTF export (``prtkit export --weights``).
 WEIGHT_ENCODINGS = {"float32": (4, None), "float16": (2, None), "snorm16": (2, 32767), "snorm8": (1, 127)}
@@ -356,6 +403,10 @@ class StreamingWeights:
     Parameters
     ----------
     cluster : (V,) int array;  weights : (V, P) float array
+    layout : {"clusters", "rows"}
+        ``"clusters"``: weights component-major in cluster order (the cluster-ordered frame);
+        ``"rows"`` (P = 8 only): weights ``(V, 8)`` in row order and a per-row cluster id, for the
+        row-order frame (:mod:`prtkit.relight.row_order`).  One layout is kept, not both.
     dtype : {"float32", "float16", "snorm16", "snorm8"}
         float16 rounds each weight to 11 significant bits (relative error <= 2^-11); weights
         beyond float16's range (65504) raise InputError.  snormN stores ``q = rint(w / s_kj Q)``
@@ -372,19 +423,24 @@ class StreamingWeights:
     starts : (K+1,) int64
         Cluster boundaries in ``order``; K = ``cluster.max() + 1``.
     weights : (P, V) float32, uint16 (float16 bits), int16 or int8
-        ``weights[j, i]`` is stored component j of vertex ``order[i]``.
+        ``weights[j, i]`` is stored component j of vertex ``order[i]`` (layout "clusters"); layout
+        "rows": ``(V, 8)``, ``weights[p, j]`` component j of vertex p.
+    ids : (V,) uint8 (K <= 256) or int32, or None
+        Layout "rows": the cluster of each vertex as the row-order frame reads it.
     decode : (K, P) float64 or None
         snorm: the factor ``s_kj / Q`` turning a stored integer into the weight; None for floats.
     bound : (K, P) float64
         Largest absolute error of a stored weight (0 for float32).
     dtype : str
     nbytes : int
-        Bytes a frame streams per call (order + weights + cluster boundaries).
+        Bytes a frame streams per call (order + weights + cluster boundaries; "rows": ids + weights).
     """
 
-    def __init__(self, cluster, weights, dtype: str = "float32"):
+    def __init__(self, cluster, weights, dtype: str = "float32", layout: str = "clusters"):
         from ..errors import InputError
 
+        if layout not in ("clusters", "rows"):
+            raise InputError(f"weights layout must be 'clusters' or 'rows', got {layout!r}")
         if dtype not in WEIGHT_ENCODINGS:
             raise InputError(f"weights dtype must be one of {', '.join(WEIGHT_ENCODINGS)}, got {dtype!r}")
         self.dtype = dtype
@@ -418,14 +474,27 @@ class StreamingWeights:
             self.bound = s / (2 * Q)
         else:
             self.weights = ws.astype(np.float32)
+        self.layout = layout
+        self.ids = None
+        if layout == "rows":
+            if w.shape[1] != 8:
+                raise InputError(f"the row-order weights layout needs P = 8 components, got {w.shape[1]}")
+            rows = np.empty((w.shape[0], 8), self.weights.dtype)       # back to row order, (V, 8)
+            rows[self.order] = self.weights.T
+            self.weights = rows
+            self.ids = self.cluster.astype(np.uint8 if K <= 256 else np.int32)
         self._albedo = None
-        self.nbytes = int(self.order.nbytes + self.weights.nbytes + self.starts.nbytes)
+        self.nbytes = int((self.ids.nbytes if layout == "rows" else self.order.nbytes + self.starts.nbytes)
+                          + self.weights.nbytes)
 
     def as_float64(self) -> np.ndarray:
         """``(V, P)`` float64 values of the stored weights in vertex order (what the kernels multiply by)."""
         w = self.weights.view(np.float16) if self.dtype == "float16" else self.weights
-        out = np.empty((w.shape[1], w.shape[0]))
-        out[self.order] = w.T.astype(np.float64)
+        if self.layout == "rows":
+            out = w.astype(np.float64)
+        else:
+            out = np.empty((w.shape[1], w.shape[0]))
+            out[self.order] = w.T.astype(np.float64)
         if self.decode is not None:
             out *= self.decode[self.cluster]
         return out
@@ -463,7 +532,8 @@ def _cluster_split(starts: np.ndarray) -> int:
     return int(np.clip(np.searchsorted(starts, V // 2), 1, max(1, starts.shape[0] - 2)))
 
 
-def diffuse_frame(A32, l, stream: StreamingWeights, albedo=None, *, threads: int = 1, out=None) -> np.ndarray:
+def diffuse_frame(A32, l, stream: StreamingWeights, albedo=None, *, threads: int = 1, out=None,
+                  rows=None) -> np.ndarray:
     """One compiled diffuse CPCA frame: cluster table then per-vertex accumulation, ``(V, 3)``.
 
     Parameters
@@ -472,37 +542,52 @@ def diffuse_frame(A32, l, stream: StreamingWeights, albedo=None, *, threads: int
         The bundle's own float32 mean and basis, channel-major (:func:`cluster_vectors`).
     l : (n2, 3) float64 lighting
     stream : StreamingWeights
-        Cluster order and weights (any of :data:`WEIGHT_ENCODINGS`).
+        Cluster order and weights (any of :data:`WEIGHT_ENCODINGS`).  Layout "rows": one pass
+        over the rows in their own order (:func:`prtkit.relight.row_order.diffuse_rows8`; the
+        albedo read in row order, the two threads split the rows in halves).
     albedo : (V, 3) float32 or float64, optional
         Multiplied in when given (exit radiance); else the irradiance-like ``T_p . l``.  Pass
-        the same array every frame: its cluster-order copy is cached on ``stream``.
+        the same array every frame: its cluster-order copy is cached on ``stream``; an albedo
+        constant over each cluster multiplies the table instead (float64 rounding apart, the same).
     threads : 1 or 2
         Split the clusters into two halves of about V/2 vertices, one per thread (disjoint
         rows: same bits either way).
     out : (V, 3) float64 or float32, optional
         Written in place and returned (the float64 sums rounded once); else a new float64 array.
+    rows : (C, n2, K (P+1)) float32, optional
+        :func:`table_rows` of ``A32``, kept by the caller: the faster cluster table.
 
     The table and the per-vertex sums are accumulated in float64, so the result equals
     :func:`diffuse_table` + :func:`diffuse_cpca` (numpy) on the same stored values up to
     summation order.  snorm weights: the decode factors multiply the table (``Ec[k, c, j+1] s_kj / Q``).
     """
-    C, K, J, n2 = A32.shape
-    Ec = np.empty((K, 3, J))
-    _diffuse_table_numba(A32, np.ascontiguousarray(l.T), Ec)
+    Ec = cluster_table(A32, l, rows)
     if stream.decode is not None:
         Ec[:, :, 1:] *= stream.decode[:, None, :]
     V = stream.order.shape[0]
     if out is None:
         out = np.empty((V, 3))
-    if albedo is not None and stream.decode is not None:
-        # snorm encodings: an albedo constant over each cluster multiplies the table instead of
-        # being read per vertex (12 bytes fewer per row; rounding differs from the per-vertex
-        # multiply by float64 rounding only)
+    if albedo is not None:
+        # an albedo constant over each cluster (one material, a uniform bake) multiplies the
+        # table instead of being read per vertex (12 bytes fewer per row, and no multiply in the
+        # write-back; rounding differs from the per-vertex multiply by float64 rounding only)
         alb_k = stream.cluster_albedo(albedo)
         if alb_k is not None:
             Ec *= alb_k[:, :, None]
             albedo = None
-    albT = stream.sorted_albedo(albedo) if albedo is not None else np.ones((3, 1), np.float32)
+    if stream.layout == "rows":
+        tab = row_table(Ec)
+        # the row kernel addresses albedo and out as C-contiguous (V, 3) float32 / float64 rows
+        alb = _ONE_ALBEDO if albedo is None else np.asarray(albedo)
+        if albedo is not None and (alb.shape != (V, 3) or alb.dtype not in (np.float32, np.float64)):
+            alb = np.broadcast_to(alb, (V, 3)).astype(np.float64)
+        alb = np.ascontiguousarray(alb)
+        dst = out if out.flags.c_contiguous and out.dtype in (np.float32, np.float64) else np.empty((V, 3))
+        split_rows(diffuse_rows8, V, threads, stream.ids, stream.weights, tab, alb, albedo is not None, dst)
+        if dst is not out:
+            out[...] = dst
+        return out
+    albT = stream.sorted_albedo(albedo) if albedo is not None else _ONE_ALBEDO_T
     kern = _diffuse_clusters_f16 if stream.dtype == "float16" else _diffuse_clusters_f32
     Ks = stream.starts.shape[0] - 1
     args = (stream.starts, stream.weights, stream.order, Ec, albT, albedo is not None, out)
@@ -735,6 +820,243 @@ def diffuse_raw_frame(T: np.ndarray, l: np.ndarray, albedo=None, *, threads: int
     kern = _grey_raw_rows if T.shape[0] == 1 else _diffuse_raw_rows
     split_rows(kern, V, threads, T, np.ascontiguousarray(l.T), alb, albedo is not None, out)
     return out
+
+
+# ---------------------------------------------------------------------------- raw transfer, component-major
+# The Relighter's own copy of a raw diffuse transfer is held component-major, ``Tc (C, n2, V)``:
+# coefficient i of every row is one contiguous float32 run, so a block of RAW_BLOCK rows is summed
+# by vectorised loops across rows (float64 lanes), four coefficients per pass into a float64
+# accumulator per channel that stays in L1/L2, instead of one n2-long horizontal sum per row and
+# channel (the row-major kernels above).  Measured on the 2-core benchmark machine (one thread,
+# CPU time): 34,900 x 25 grey rows 0.43 ms against 0.66 ms row-major and 0.50 ms for the
+# single-precision BLAS product of the same matrix (benchmarks/bench_relight.py).  Passes of 8
+# coefficients measured slower (register spills), blocks of 2048 rows fastest (256: 1.15 x).
+
+#: Rows per block of the component-major raw frame; the two threads split the rows at a multiple
+#: of it, so each row has the same place in its block (the same compiled summation) either way.
+RAW_BLOCK = 2048
+
+
+def component_major(T: np.ndarray) -> np.ndarray:
+    """``T (V, C, n2)`` (the bundle's transfer) -> ``Tc (C, n2, V)`` float32, C-contiguous."""
+    return np.ascontiguousarray(np.transpose(T, (1, 2, 0)), dtype=np.float32)
+
+
+@njit(cache=True, nogil=True, boundscheck=False, fastmath=_FM)
+def _cm_first3(a0, a1, a2, X, i, s, e, lt):
+    # a_c[q] = X[i, s + q] lt[c, i] for the three channels (grey transfer: one read for three)
+    x0 = X[i, s:e]
+    l0 = lt[0, i]; l1 = lt[1, i]; l2 = lt[2, i]
+    for q in range(e - s):
+        x = np.float64(x0[q])
+        a0[q] = x * l0
+        a1[q] = x * l1
+        a2[q] = x * l2
+
+
+@njit(cache=True, nogil=True, boundscheck=False, fastmath=_FM)
+def _cm_add4x3(a0, a1, a2, X, i, s, e, lt):
+    # a_c[q] += sum_{m < 4} X[i + m, s + q] lt[c, i + m], three channels
+    x0 = X[i, s:e]; x1 = X[i + 1, s:e]; x2 = X[i + 2, s:e]; x3 = X[i + 3, s:e]
+    p0 = lt[0, i]; p1 = lt[0, i + 1]; p2 = lt[0, i + 2]; p3 = lt[0, i + 3]
+    q0 = lt[1, i]; q1 = lt[1, i + 1]; q2 = lt[1, i + 2]; q3 = lt[1, i + 3]
+    r0 = lt[2, i]; r1 = lt[2, i + 1]; r2 = lt[2, i + 2]; r3 = lt[2, i + 3]
+    for q in range(e - s):
+        y0 = np.float64(x0[q]); y1 = np.float64(x1[q]); y2 = np.float64(x2[q]); y3 = np.float64(x3[q])
+        a0[q] += y0 * p0 + y1 * p1 + y2 * p2 + y3 * p3
+        a1[q] += y0 * q0 + y1 * q1 + y2 * q2 + y3 * q3
+        a2[q] += y0 * r0 + y1 * r1 + y2 * r2 + y3 * r3
+
+
+@njit(cache=True, nogil=True, boundscheck=False, fastmath=_FM)
+def _cm_add1x3(a0, a1, a2, X, i, s, e, lt):
+    # a_c[q] += X[i, s + q] lt[c, i], three channels
+    x0 = X[i, s:e]
+    l0 = lt[0, i]; l1 = lt[1, i]; l2 = lt[2, i]
+    for q in range(e - s):
+        x = np.float64(x0[q])
+        a0[q] += x * l0
+        a1[q] += x * l1
+        a2[q] += x * l2
+
+
+@njit(cache=True, nogil=True, boundscheck=False, fastmath=_FM)
+def _cm_first1(a, X, i, s, e, lc):
+    # a[q] = X[i, s + q] lc[i]  (one channel of RGB transfer)
+    x0 = X[i, s:e]
+    l0 = lc[i]
+    for q in range(e - s):
+        a[q] = np.float64(x0[q]) * l0
+
+
+@njit(cache=True, nogil=True, boundscheck=False, fastmath=_FM)
+def _cm_add4x1(a, X, i, s, e, lc):
+    # a[q] += sum_{m < 4} X[i + m, s + q] lc[i + m]
+    x0 = X[i, s:e]; x1 = X[i + 1, s:e]; x2 = X[i + 2, s:e]; x3 = X[i + 3, s:e]
+    p0 = lc[i]; p1 = lc[i + 1]; p2 = lc[i + 2]; p3 = lc[i + 3]
+    for q in range(e - s):
+        a[q] += (np.float64(x0[q]) * p0 + np.float64(x1[q]) * p1 + np.float64(x2[q]) * p2
+                 + np.float64(x3[q]) * p3)
+
+
+@njit(cache=True, nogil=True, boundscheck=False, fastmath=_FM)
+def _cm_add1x1(a, X, i, s, e, lc):
+    x0 = X[i, s:e]
+    l0 = lc[i]
+    for q in range(e - s):
+        a[q] += np.float64(x0[q]) * l0
+
+
+@njit(cache=True, nogil=True, boundscheck=False)
+def _cm_store(a0, a1, a2, s, n, albedo, use_albedo, out):
+    # out[s + q, c] = a_c[q] (times the albedo), rounded once to out's dtype
+    if use_albedo:
+        for q in range(n):
+            p = s + q
+            out[p, 0] = a0[q] * albedo[p, 0]
+            out[p, 1] = a1[q] * albedo[p, 1]
+            out[p, 2] = a2[q] * albedo[p, 2]
+    else:
+        for q in range(n):
+            p = s + q
+            out[p, 0] = a0[q]
+            out[p, 1] = a1[q]
+            out[p, 2] = a2[q]
+
+
+@njit(cache=True, nogil=True, boundscheck=False, fastmath=_FM)
+def _raw_cm_rows(Tc, lt, albedo, use_albedo, out, start, stop):
+    # Rows [start, stop) (start a multiple of RAW_BLOCK), block by block: the n2 coefficients in
+    # a fixed order (first, then fours, then ones), float64 sums of float32 x float64 products.
+    C, n2, V = Tc.shape
+    acc = np.empty((3, RAW_BLOCK))
+    for s in range(start, stop, RAW_BLOCK):
+        e = min(s + RAW_BLOCK, stop)
+        n = e - s
+        a0 = acc[0, :n]; a1 = acc[1, :n]; a2 = acc[2, :n]
+        if C == 1:
+            X = Tc[0]
+            _cm_first3(a0, a1, a2, X, 0, s, e, lt)
+            i = 1
+            while i + 4 <= n2:
+                _cm_add4x3(a0, a1, a2, X, i, s, e, lt)
+                i += 4
+            while i < n2:
+                _cm_add1x3(a0, a1, a2, X, i, s, e, lt)
+                i += 1
+        else:
+            for c in range(3):
+                X = Tc[c]
+                a = acc[c, :n]
+                lc = lt[c]
+                _cm_first1(a, X, 0, s, e, lc)
+                i = 1
+                while i + 4 <= n2:
+                    _cm_add4x1(a, X, i, s, e, lc)
+                    i += 4
+                while i < n2:
+                    _cm_add1x1(a, X, i, s, e, lc)
+                    i += 1
+        _cm_store(a0, a1, a2, s, n, albedo, use_albedo, out)
+
+
+def diffuse_raw_cm_frame(Tc: np.ndarray, l: np.ndarray, albedo=None, *, threads: int = 1, out=None) -> np.ndarray:
+    """Compiled raw relighting of component-major transfer: ``Tc (C, n2, V)`` float32 -> ``(V, 3)``.
+
+    The same values as :func:`diffuse_raw_frame` on ``T (C, V, n2)`` up to float64 summation
+    order: products and sums in float64; ``albedo (V, 3)`` (float32 or float64) multiplied in when
+    given; ``out (V, 3)`` float64 or float32 written in place and returned (else a new float64
+    array).  C = 1 (grey) reads each coefficient once for the three channels.  ``threads`` 2:
+    the rows split at a multiple of :data:`RAW_BLOCK` (disjoint rows, the same bytes as one thread).
+    """
+    C, n2, V = Tc.shape
+    if out is None:
+        out = np.empty((V, 3))
+    alb = albedo if albedo is not None else np.ones((1, 3), np.float32)
+    args = (Tc, np.ascontiguousarray(l.T), alb, albedo is not None, out)
+    h = (V // 2) // RAW_BLOCK * RAW_BLOCK
+    if threads < 2 or h == 0:
+        _raw_cm_rows(*args, 0, V)
+    else:
+        fut = _thread_pool().submit(_raw_cm_rows, *args, h, V)
+        _raw_cm_rows(*args, 0, h)
+        fut.result()
+    return out
+
+
+# ---------------------------------------------------------------------------- streaming bound
+@njit(cache=True, nogil=True, boundscheck=False)
+def _read_words(words, start, stop):
+    # xor of the uint64 words[start:stop]: a reduction LLVM vectorises freely, so it runs
+    # at the speed of the reads (measured 1.3 x numpy's sum of the same bytes; a uint32 sum
+    # widened to uint64 per word ran 2 x slower).  A slice indexed from 0: see the diffuse frame.
+    w = words[start:stop]
+    s = np.uint64(0)
+    for i in range(w.shape[0]):
+        s ^= w[i]
+    return s
+
+
+@njit(cache=True, nogil=True, boundscheck=False)
+def _write_words(words, start, stop, v):
+    w = words[start:stop]
+    for i in range(w.shape[0]):
+        w[i] = v
+
+
+def _words(a: np.ndarray) -> tuple:
+    """A C-contiguous array's bytes as ``(uint64 words, uint8 tail of < 8 bytes)``, both views."""
+    if not a.flags.c_contiguous:
+        raise ValueError("stream_bound reads C-contiguous arrays")
+    flat = a.reshape(-1).view(np.uint8)
+    n8 = flat.nbytes // 8 * 8
+    return flat[:n8].view(np.uint64), flat[n8:]
+
+
+@njit(cache=True, nogil=True, boundscheck=False)
+def _stream_words(ins, out, part, parts):
+    # this thread's share of every array, words [n part / parts, n (part + 1) / parts): ins a
+    # tuple of uint64 word arrays, read; out overwritten with (a byte of) their xor
+    acc = np.uint64(0)
+    for w in ins:
+        n = w.shape[0]
+        acc ^= _read_words(w, n * part // parts, n * (part + 1) // parts)
+    n = out.shape[0]
+    _write_words(out, n * part // parts, n * (part + 1) // parts, acc & np.uint64(0x7F))
+    return acc
+
+
+def _stream_part(ins, out, tails, part, parts):
+    acc = int(_stream_words(ins, out[0], part, parts))
+    if part == 0:                       # the < 8 trailing bytes of each array: part 0's
+        for t in tails:
+            acc ^= int(np.bitwise_xor.reduce(t))
+        out[1][:] = acc & 0x7F
+    return acc
+
+
+def stream_bound(inputs, out: np.ndarray, *, threads: int = 1) -> int:
+    """Read every array of ``inputs`` once and overwrite ``out``: the memory traffic of a frame
+    that reads those bytes and writes that output, and nothing else (its streaming bound).
+
+    Returns the xor of all input bytes taken as 64-bit words (and the < 8 trailing bytes of each
+    array as bytes), so no read can be skipped; every byte of ``out`` is written.  The bound of
+    a relighting frame (benchmarks/bench_relight.py) is the time of this call on the arrays the
+    frame itself reads (:meth:`prtkit.relight.Relighter.streamed_arrays`) and a buffer of its
+    output's shape and dtype, best of N in the same run with the same ``threads`` (1 or 2: each
+    thread streams its half of every array).  Same cache state, same bytes, same stores
+    (write-allocate included), so a frame cannot beat it except by timing noise.
+    """
+    split = [_words(np.asarray(a)) for a in inputs]
+    ins = tuple(w for w, _ in split)
+    for w in ins:                       # all read-only views: one tuple type for numba
+        w.flags.writeable = False
+    tails = [t for _, t in split if t.shape[0]]
+    o = _words(out)
+    if threads < 2:
+        return _stream_part(ins, o, tails, 0, 1)
+    fut = _thread_pool().submit(_stream_part, ins, o, tails, 1, 2)
+    return _stream_part(ins, o, tails, 0, 2) ^ fut.result()
 
 
 def diffuse_raw(T: np.ndarray, l: np.ndarray) -> np.ndarray:

@@ -16,12 +16,14 @@ import numpy as np
 from ..errors import BundleKindError, InputError
 from ..brdf.model import resolve_brdf
 from .glossy import check_view_dirs, material_lobes
-from .kernels import (WEIGHT_ENCODINGS, StreamingWeights, cluster_vectors, diffuse_cpca, diffuse_frame, diffuse_raw,
-                      diffuse_raw_frame, diffuse_table, frame_threads, glossy_cpca, glossy_raw, glossy_table,
-                      glossy_table_numba)
+from .kernels import (ROW_LAYOUT_MIN_VERTICES, WEIGHT_ENCODINGS, StreamingWeights, cluster_vectors,
+                      component_major, diffuse_cpca, diffuse_frame, diffuse_raw, diffuse_raw_cm_frame, diffuse_table,
+                      frame_threads, glossy_cpca, glossy_raw, glossy_table, glossy_table_numba, table_rows)
 from .lighting import light_coeffs, rotate_light
 from ..brdf.response import build_response, normalised_normals
 from ..brdf.lobes import cosine_lobe
+from .exit_transfer import exit_table_numba
+from .glossy_kernels import glossy_cpca_camera
 from .view_collapse import collapse_cpca, collapse_raw
 from .relighter import FRAME_ENGINES, Relighter
 
@@ -83,18 +85,29 @@ class SHRelighter(Relighter):
             self._cluster = np.ascontiguousarray(a["cpca_cluster"], dtype=np.int64)
             self._weights = np.ascontiguousarray(a["cpca_weights"], dtype=np.float32)
             if kernel == "numba":
-                if self.kind == "diffuse":
-                    self._stream = StreamingWeights(a["cpca_cluster"], a["cpca_weights"], weights)
                 self._A = cluster_vectors(bundle, np.float32)     # compiled table, float64 sums
+                if self.kind == "diffuse":
+                    rows = a["cpca_weights"].shape[1] == 8 and bundle.n_rows >= ROW_LAYOUT_MIN_VERTICES
+                    self._stream = StreamingWeights(a["cpca_cluster"], a["cpca_weights"], weights,
+                                                    layout="rows" if rows else "clusters")
+                    self._rows = table_rows(self._A)              # the table as a raw frame
             else:
                 self._A = cluster_vectors(bundle)                 # float64 for BLAS
         else:
             T = bundle.transfer
-            # Channel-major float32 copy: each channel's matrix is contiguous for BLAS.
-            self._T = np.ascontiguousarray(np.moveaxis(T, 1, 0), dtype=np.float32)
+            if self.kind == "diffuse" and kernel == "numba":
+                # Component-major float32 copy (C, n2, V): the compiled frame's vectorised layout
+                self._Tc = component_major(T)
+            else:
+                # Channel-major float32 copy: each channel's matrix is contiguous for BLAS.
+                self._T = np.ascontiguousarray(np.moveaxis(T, 1, 0), dtype=np.float32)
         self._response = None
         self._diffuse_vectors = None
         self._view_key = None
+        # Phong CPCA, compiled: the frame kernel forms the response per row (glossy_kernels.glossy_cpca_camera)
+        self._phong_rows = (self.kind == "glossy" and self.use_compressed and kernel == "numba" and self._exit is None
+                            and not self.fixed_view and self.lobes is None and self.brdf.model == "phong")
+        self._row_view = None
         if view_dirs is not None or camera_position is not None:
             self.set_view(view_dirs=view_dirs, camera_position=camera_position)
 
@@ -129,6 +142,12 @@ class SHRelighter(Relighter):
             key = ("dirs", v.tobytes())
             if key == self._view_key:
                 return
+        if self._phong_rows:                   # the frame kernel forms the Phong response per row
+            if self._diffuse_vectors is None and self.brdf.diffuse:
+                self._diffuse_vectors = cosine_lobe(self._normals, self.order)
+            self._row_view = {"view_dirs": v}
+            self._view_key = key
+            return
         if self._exit is not None:             # exit form: the view enters per vertex, in the kernel
             self._exit_view = {"camera": c} if camera_position is not None else {"view_dirs": v}
             self._view_key = key
@@ -191,13 +210,13 @@ class SHRelighter(Relighter):
                 raise InputError("view_dirs / camera_position apply to glossy bundles only; this bundle is diffuse")
             alb = self._albedo32 if fused else None
             if self.use_compressed and self.kernel == "numba":
-                res = diffuse_frame(self._A, l, self._stream, alb, threads=self.threads, out=out)
+                res = diffuse_frame(self._A, l, self._stream, alb, threads=self.threads, out=out, rows=self._rows)
             elif self.use_compressed:
                 E = diffuse_table(self._A, l)
                 res = diffuse_cpca(self._cluster, self._weights, E, self.albedo if fused else None,
                                    kernel="numpy")
             elif self.kernel == "numba":
-                res = diffuse_raw_frame(self._T, l, alb, threads=self.threads, out=out)
+                res = diffuse_raw_cm_frame(self._Tc, l, alb, threads=self.threads, out=out)
             else:
                 res = diffuse_raw(self._T, l)
                 if fused:
@@ -211,6 +230,12 @@ class SHRelighter(Relighter):
         if self._exit is not None and self._view_key is not None:
             out = self._exit.frame(l, albedo=self.albedo if fused else None, **self._exit_view)
             return out if fused else tuple(out)
+        if self._phong_rows and self._view_key is not None:
+            U = exit_table_numba(self._A, l, threads=self.threads)
+            res = glossy_cpca_camera(self._cluster, self._weights, U, self._normals,
+                                     self._diffuse_vectors if self.brdf.diffuse else None, self.brdf,
+                                     albedo=self.albedo if fused else None, threads=self.threads, **self._row_view)
+            return res if fused else tuple(res)
         if self._response is None:
             raise InputError("a glossy bundle needs a view: pass view_dirs or camera_position "
                              "(to frame(), set_view() or the Relighter)")
@@ -225,6 +250,25 @@ class SHRelighter(Relighter):
                                self.albedo if fused else None, kernel=self.kernel, threads=self.threads)
         irr, spec = self._response.apply(glossy_raw(self._T, l))
         return self.albedo * irr + spec if fused else (irr, spec)
+
+    def streamed_arrays(self) -> list:
+        """The per-row arrays a compiled diffuse frame (``frame``, albedo included) reads, as held
+        in memory: raw ``[transfer (C, n2, V) float32, albedo (V, 3)]``; CPCA ``[order (V,)
+        int32, weights (P, V), cluster-order albedo (3, V)]`` (no albedo when it is constant over
+        each cluster: it then multiplies the table); the row-order layout (P = 8, from
+        :data:`~prtkit.relight.kernels.ROW_LAYOUT_MIN_VERTICES` rows) ``[ids (V,) uint8,
+        weights (V, 8), albedo (V, 3)]``.  Their bytes, and the output's, are the
+        frame's streaming traffic (:func:`prtkit.relight.kernels.stream_bound`,
+        benchmarks/bench_relight.py); the per-cluster table (``K (P+1)`` values) is left out."""
+        if self.kind != "diffuse" or self.kernel != "numba":
+            raise InputError("streamed_arrays describes the compiled diffuse frames (kernel='numba')")
+        if not self.use_compressed:
+            return [self._Tc, self._albedo32]
+        st = self._stream
+        per_vertex_albedo = st.cluster_albedo(self._albedo32) is None
+        if st.layout == "rows":                 # row-order frame: ids, weights, the albedo as stored
+            return [st.ids, st.weights] + ([self._albedo32] if per_vertex_albedo else [])
+        return [st.order, st.weights] + ([st.sorted_albedo(self._albedo32)] if per_vertex_albedo else [])
 
     def __repr__(self) -> str:
         return (f"<prtkit.relight.Relighter {self.kind} order={self.order} V={self.n_vertices} "

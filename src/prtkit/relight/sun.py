@@ -106,6 +106,59 @@ def _embree(bundle):
     return hit[1]
 
 
+class _CutoutScene:
+    """The bundle's triangles with their MASK / BLEND materials, in the form the bake's alpha-aware
+    queries read (:mod:`prtkit.baking.alpha`): a sun ray passes a hole (coverage below the cutoff)
+    as the bake's shadow rays do, so foliage casts dappled shadows rather than solid cards."""
+
+    def __init__(self, bundle, table, cut):
+        self.positions = np.asarray(bundle.positions, dtype=np.float64)
+        self.faces = np.asarray(bundle.faces, dtype=np.int64)
+        self.materials, self.uvs, self.cutout_faces = table, bundle.uvs, cut
+        self.diagonal = float(np.linalg.norm(self.positions.max(0) - self.positions.min(0)))
+        self.key = ("sun", id(bundle.positions), id(bundle.faces))
+
+
+def _cutouts(bundle):
+    """The bundle's :class:`_CutoutScene`, or None when every face is solid (cached on the bundle)."""
+    key = (id(bundle.positions), id(bundle.faces), id(bundle.arrays.get("face_material")))
+    hit = bundle.__dict__.get("_sun_cutouts")
+    if hit is None or hit[0] != key:
+        from ..mesh.alpha import cutout_faces
+
+        scene = None
+        if "face_material" in bundle.arrays:
+            table = bundle.material_table()[0]
+            cut = cutout_faces(table)
+            scene = None if cut is None else _CutoutScene(bundle, table, cut)
+        hit = bundle.__dict__["_sun_cutouts"] = (key, scene)
+    return hit[1]
+
+
+def _occluded(bundle, o, d) -> np.ndarray:
+    """(N,) int, >= 0 where a solid surface blocks the ray (Embree's ``OCCLUDED`` convention),
+    holes of MASK / BLEND materials let through (ray ids are the rays' order: BLEND's
+    transmission draws are the same for the same rays)."""
+    cs = _cutouts(bundle)
+    if cs is None:
+        return np.asarray(_embree(bundle).run(o, d, query="OCCLUDED"))
+    from ..baking import alpha
+
+    return alpha.occluded(cs, o, d, np.arange(o.shape[0], dtype=np.uint64), 0)
+
+
+def _closest(bundle, o, d) -> np.ndarray:
+    """(N,) float64 distance to the closest solid hit (``inf`` for none), holes let through."""
+    cs = _cutouts(bundle)
+    if cs is None:
+        hit = _embree(bundle).run(o, d, output=1)
+        return np.where(np.asarray(hit["geomID"]) >= 0, np.asarray(hit["tfar"], dtype=np.float64), np.inf)
+    from ..baking import alpha
+
+    hit = alpha.intersect(cs, _embree(bundle), o, d, np.arange(o.shape[0], dtype=np.uint64), 0)
+    return np.where(np.asarray(hit["primID"]) >= 0, np.asarray(hit["tfar"], dtype=np.float64), np.inf)
+
+
 def sun_visibility(bundle, sun, *, samples: int = SUN_SAMPLES, seed: int = 0) -> np.ndarray:
     """Cosine-weighted visible fraction of the sun's disk at every row, ``(R,)`` float64
     (:func:`visibility_at` the rows' points and normals)."""
@@ -120,7 +173,8 @@ def visibility_at(bundle, points, normals, sun, *, samples: int = SUN_SAMPLES, s
     on the bundle's surface: 1 for an unoccluded surface facing the sun, the cosine of the sun's
     angle for a tilted one, 0 in full shadow or facing away.  A ray starts at
     ``p + eps n + eps max(0, n.s) s`` with ``eps = 1e-4 x`` the scene's diagonal (the bake's
-    offset); any hit, front or back face, blocks it.  A night sun (below the horizon) still casts
+    offset); any solid hit, front or back face, blocks it (a hole of a MASK / BLEND material lets
+    the ray through, as in the bake: :mod:`prtkit.baking.alpha`).  A night sun (below the horizon) still casts
     rays: the caller decides that night has no direct light.  A bundle baked with ``shadows=False``
     casts no shadows: only the cosine is applied.
     """
@@ -151,7 +205,7 @@ def _trace_disk(bundle, p, n, S, cos):
     owner = np.empty(count, dtype=np.int64)
     sample = np.empty(count, dtype=np.int64)
     _sun_rays(p, n, S, cos, eps, o, d, c, owner, sample)
-    occ = np.asarray(_embree(bundle).run(o, d, query="OCCLUDED")) if count else np.zeros(0, np.int32)
+    occ = _occluded(bundle, o, d) if count else np.zeros(0, np.int32)
     return occ, c, owner, sample
 
 
@@ -183,9 +237,8 @@ def rays_toward(bundle, points, normals, direction, cos, *, distance: bool = Fal
     d = np.empty((rows.shape[0], 3), np.float32)
     _centre_rays(p, n, rows, s, np.ascontiguousarray(cos, dtype=np.float64), ray_offset(bundle), o, d)
     if not distance:
-        return np.asarray(_embree(bundle).run(o, d, query="OCCLUDED")) >= 0
-    hit = _embree(bundle).run(o, d, output=1)
-    return np.where(np.asarray(hit["geomID"]) >= 0, np.asarray(hit["tfar"], dtype=np.float64), np.inf)
+        return _occluded(bundle, o, d) >= 0
+    return _closest(bundle, o, d)
 
 
 def disk_ray_sums(bundle, points, normals, S, cos) -> np.ndarray:

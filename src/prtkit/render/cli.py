@@ -295,6 +295,39 @@ def _sun_turntable(b, cam, width, height, ssaa, sun, env, turbidity, ground_albe
          f"{time.perf_counter() - t0:.1f} s -> {out}")
 
 
+def directional_options(f):
+    f = click.option("--mesh", "directional_mesh", default=None, type=click.Path(dir_okay=False),
+                     help="--directional: the normal-mapped scene the bundle was baked from (default: the bake's "
+                          "source file, when it is still there).")(f)
+    f = click.option("--directional", is_flag=True, default=False,
+                     help="Glossy SH texel bundles: shade each pixel with its normal-mapped normal from the "
+                          "texel's incident radiance and the cosine lobe (docs/render.md, 'Directional texel "
+                          "transfer').")(f)
+    return f
+
+
+def _check_directional_args(directional, mesh_path, mode, sun, brdf_param):
+    """The option combinations --directional refuses, before anything is loaded."""
+    from .directional import DIRECTIONAL_MODES
+
+    if not directional:
+        if mesh_path is not None:
+            raise InputError("--mesh applies with --directional; add --directional or drop --mesh")
+        return
+    if mode not in DIRECTIONAL_MODES:
+        raise InputError(f"--directional renders --mode {', '.join(DIRECTIONAL_MODES)}, not {mode}")
+    if sun is not None:
+        raise InputError("--directional does not draw a runtime sun (--sun / --time); drop one of them")
+    if brdf_param:
+        raise InputError("--directional shades the diffuse (cosine) lobe only; drop --brdf-param")
+
+
+def _directional_mesh(b, mesh_path, bundle_path):
+    from .directional import load_directional_mesh
+
+    return load_directional_mesh(b, mesh_path, bundle_path)
+
+
 # ---------------------------------------------------------------------- render
 @click.command("render")
 @click.argument("bundle_path", metavar="BUNDLE", type=click.Path(dir_okay=False))
@@ -310,11 +343,12 @@ def _sun_turntable(b, cam, width, height, ssaa, sun, env, turbidity, ground_albe
 @click.option("-o", "--output", required=True, type=click.Path(dir_okay=False),
               help="Output image: .png (sRGB, tone-mapped), .exr or .hdr (linear).")
 @time_of_day_options
+@directional_options
 @object_options
 def render(bundle_path, env, rotate_y, rotate_x, rotate_z, light_rotation, width, height, camera_position,
            target, up, fov, azimuth, elevation, exposure, tonemap, ssaa, brdf_param, background, mode, output,
            sun_text, when, lat, lon, sun_irradiance, sun_diameter, turbidity, ground_albedo, sun_samples,
-           **object_args):
+           directional, directional_mesh, **object_args):
     """Render BUNDLE under an environment to an image (the lighting rotates, the object stays).
 
     With --sun or --time, a sharp sun (shadow rays per pixel) over the daylight sky (or --env as
@@ -322,8 +356,13 @@ def render(bundle_path, env, rotate_y, rotate_x, rotate_z, light_rotation, width
 
     With --probes and --object, dynamic objects lit by the relit probes, casting their shadows on
     the scene; with --frames, a .gif / .mp4 of them moving along their paths (docs/objects.md).
+
+    With --directional (glossy SH texel bundles), each pixel's normal-mapped normal and the cosine
+    lobe applied to the texel's incident radiance (docs/render.md, "Directional texel transfer").
     """
     if wants_objects(object_args):
+        if directional or directional_mesh is not None:
+            raise InputError("--directional / --mesh do not draw dynamic objects (--probes / --object); drop one of them")
         from .object_options import render_with_objects
 
         return render_with_objects({**locals(), **object_args}, sys.modules[__name__])
@@ -334,14 +373,21 @@ def render(bundle_path, env, rotate_y, rotate_x, rotate_z, light_rotation, width
     t0 = time.perf_counter()
     sun = _resolve_world_sun(sun_text, when, lat, lon, sun_irradiance, sun_diameter, rotate_x, rotate_y, rotate_z,
                              light_rotation)
+    _check_directional_args(directional, directional_mesh, mode, sun, brdf_param)
     b, cam, light, R, brdf, width, height, env = _prepare(
         bundle_path, env, rotate_x, rotate_y, rotate_z, light_rotation, width, height, ssaa, exposure, brdf_param,
         camera_position, target, up, fov, azimuth, elevation, lambda b: check_mode(b, mode))
     if sun is not None:
         _check_sun_bundle(b, bundle_path)
+    dmesh = _directional_mesh(b, directional_mesh, bundle_path) if directional else None
     l, bg, bg_rot = _render_lighting(b, light, R, env, background, sun, turbidity, ground_albedo)
     t1 = time.perf_counter()
-    r = Renderer(b, cam, width, height, ssaa=ssaa)
+    if dmesh is not None:
+        from .directional import DirectionalRenderer
+
+        r = DirectionalRenderer(b, dmesh, cam, width, height, ssaa=ssaa)
+    else:
+        r = Renderer(b, cam, width, height, ssaa=ssaa)
     img = r.render(l, mode=mode, background=bg, background_rotation=bg_rot, sun=sun, sun_samples=sun_samples,
                    **brdf)
     t2 = time.perf_counter()
@@ -352,7 +398,7 @@ def render(bundle_path, env, rotate_y, rotate_x, rotate_z, light_rotation, width
         exposure = 0.0 if auto is None else auto
     save_image(out, img, exposure, tonemap)
     _say_exposure("render", auto)
-    _say(f"render: {width}x{height} {b.kind} mode={mode} in {1000 * (t2 - t1):.0f} ms "
+    _say(f"render: {width}x{height} {b.kind}{' directional' if directional else ''} mode={mode} in {1000 * (t2 - t1):.0f} ms "
          f"(set-up {1000 * (t1 - t0):.0f} ms) -> {out}")
 
 
@@ -371,9 +417,11 @@ def render(bundle_path, env, rotate_y, rotate_x, rotate_z, light_rotation, width
 @click.option("--mode", type=click.Choice(MODE_CHOICES), default="full", show_default=True)
 @click.option("-o", "--output", required=True, type=click.Path(dir_okay=False), help="Output .gif or .mp4.")
 @time_of_day_options
+@directional_options
 def turntable(bundle_path, env, rotate_y, rotate_x, rotate_z, light_rotation, frames, fps, width, height,
               camera_position, target, up, fov, azimuth, elevation, exposure, tonemap, ssaa, brdf_param, background, mode,
-              output, sun_text, when, lat, lon, sun_irradiance, sun_diameter, turbidity, ground_albedo, sun_samples):
+              output, sun_text, when, lat, lon, sun_irradiance, sun_diameter, turbidity, ground_albedo, sun_samples,
+              directional, directional_mesh):
     """Animate BUNDLE with the lighting turning about +Y (the object and camera stay put).
 
     With --sun or --time the runtime sun circles about +Y at its elevation, with its sharp shadow,
@@ -385,9 +433,11 @@ def turntable(bundle_path, env, rotate_y, rotate_x, rotate_z, light_rotation, fr
     frames, fps = check_frames(frames, fps)
     sun = _resolve_world_sun(sun_text, when, lat, lon, sun_irradiance, sun_diameter, rotate_x, rotate_y, rotate_z,
                              light_rotation)
+    _check_directional_args(directional, directional_mesh, mode, sun, brdf_param)
     b, cam, light, R0, brdf, width, height, env = _prepare(
         bundle_path, env, rotate_x, rotate_y, rotate_z, light_rotation, width, height, ssaa, exposure, brdf_param,
         camera_position, target, up, fov, azimuth, elevation, lambda b: check_mode(b, mode))
+    dmesh = _directional_mesh(b, directional_mesh, bundle_path) if directional else None
     if sun is not None:
         _check_sun_bundle(b, bundle_path)
         return _sun_turntable(b, cam, width, height, ssaa, sun, env, turbidity, ground_albedo, frames, fps, mode,
@@ -398,7 +448,12 @@ def turntable(bundle_path, env, rotate_y, rotate_x, rotate_z, light_rotation, fr
 
         bg = background_image(light)
     t0 = time.perf_counter()
-    r = Renderer(b, cam, width, height, ssaa=ssaa)
+    if dmesh is not None:
+        from .directional import DirectionalRenderer
+
+        r = DirectionalRenderer(b, dmesh, cam, width, height, ssaa=ssaa)
+    else:
+        r = Renderer(b, cam, width, height, ssaa=ssaa)
 
     def progress(k, n):
         if sys.stderr.isatty() or k == n:

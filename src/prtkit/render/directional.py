@@ -20,7 +20,9 @@ Cost against the scalar transfer (order n, C channels, float32): ``4 n^2 C`` byt
 ("SH-L1 directional", 4 rows) costs 4 x but misses the cosine's band-2 term (9 % low on a plane
 tilted 30 degrees under a light from the side; band 2, 9 rows: 0.8 %).  The scalar transfer stays
 the default: exact for the texel's own normal, n^2 times smaller, and the form every stage
-(compression, viewer, export) reads.
+(compression, viewer, export) reads.  The directional form is opt-in: ``prtkit render|turntable
+--directional`` (:class:`DirectionalRenderer`, :func:`load_directional_mesh`) and, for engines,
+``prtkit export --directional`` (:mod:`prtkit.export.directional`).
 """
 
 from __future__ import annotations
@@ -75,18 +77,156 @@ class DirectionalView:
         self.weighted_basis = sh_basis(order, self.normals) * A                     # (P, n2)
         table, colors = bundle.material_table()
         self.albedo = pixel_albedo(raster, table, bundle.uvs, colors, clip=clip)
+        # emitters: the light they send (the per-row ``emission``, filtered like the transfer) and,
+        # on their own pixels, their emitted radiance - constant terms, as in the scalar renderer
+        self.emission = None
+        if "emission" in bundle.arrays:
+            e = np.zeros(self.mask.shape + (3,), dtype=np.float32)
+            e[self.mask] = np.einsum("pk,pkc->pc", self.swt,
+                                     bundle.arrays["emission"].astype(np.float64)[self.sidx])
+            self.emission = e
+        from .emission import pixel_emission
+        self.emitted = pixel_emission(raster, table, bundle.uvs)
 
-    def irradiance(self, light) -> np.ndarray:
-        """``(H, W, 3)`` float32 transferred irradiance ``E(n_pixel)`` under SH ``light (n2, 3)``."""
-        c_rows = self.bundle.transferred_radiance(np.asarray(light, dtype=np.float64))   # (R, 3, n2)
+    def irradiance(self, light, use_compressed: bool | None = None) -> np.ndarray:
+        """``(H, W, 3)`` float32 transferred irradiance ``E(n_pixel)`` under SH ``light (n2, 3)``.
+
+        ``use_compressed``: the bundle's CPCA route (default when it is compressed: each cluster's
+        matrices applied to the lighting once) or its raw matrices (:meth:`prtkit.Bundle.transferred_radiance`)."""
+        c_rows = self.bundle.transferred_radiance(np.asarray(light, dtype=np.float64),
+                                                  use_compressed=use_compressed)            # (R, 3, n2)
         c = np.einsum("pk,pkcj->pcj", self.swt, c_rows[self.sidx])                       # (P, 3, n2)
         out = np.zeros(self.mask.shape + (3,), dtype=np.float32)
         out[self.mask] = np.einsum("pcj,pj->pc", c, self.weighted_basis)
         return out
 
-    def render(self, light) -> np.ndarray:
-        """``(H, W, 3)`` float32 linear radiance: ``albedo(pixel) * E(n_pixel)``."""
-        return self.albedo * self.irradiance(light)
+    def render(self, light, use_compressed: bool | None = None) -> np.ndarray:
+        """``(H, W, 3)`` float32 linear radiance: ``albedo(pixel) * (E(n_pixel) + emission) + L_e``
+        (the emitters' terms only in a scene with emitters, :mod:`prtkit.render.emission`)."""
+        E = self.irradiance(light, use_compressed)
+        if self.emission is not None:
+            E += self.emission
+        img = self.albedo * E
+        if self.emitted is not None:
+            img += self.emitted
+        return img
+
+
+#: Render modes the directional option draws: the default route, the raw matrices, the CPCA route.
+DIRECTIONAL_MODES = {"full": None, "raw": False, "compressed": True}
+
+
+def check_directional(bundle, mesh=None) -> None:
+    """Raise (one line, what to do) unless ``bundle`` is a glossy SH texel bundle and ``mesh`` (when
+    given) is its scene with a normal map: :class:`BundleKindError` / :class:`InputError`."""
+    if bundle.kind != "glossy" or bundle.layout != "texel" or not bundle.lighting_basis.is_sh:
+        raise BundleKindError(f"--directional needs a glossy SH texel bundle (incident transfer per texel); this one "
+                              f"is {bundle.kind}, {bundle.basis}, {bundle.layout} rows: bake it with "
+                              "prtkit bake SCENE --texels N --glossy")
+    if mesh is None:
+        return
+    if mesh.corner_tangents is None or not any(m.normal_texture is not None for m in mesh.materials):
+        raise InputError("--directional: the scene has no normal map, so the per-pixel normal is the vertex "
+                         "normal; drop --directional (the scalar texel bake is exact then), or give the "
+                         "normal-mapped scene with --mesh")
+    if len(mesh.faces) != len(bundle.faces):
+        raise InputError(f"--mesh: {len(mesh.faces)} faces, but the bundle has {len(bundle.faces)}; give the "
+                         "scene the bundle was baked from")
+    want = bundle.meta.get("mesh_sha256")
+    if want:
+        from ..bundle import mesh_hash
+
+        if mesh_hash(mesh.positions.astype(np.float32), mesh.faces.astype(np.uint32)) != want:
+            raise InputError("--mesh is not the scene the bundle was baked from (its mesh hash differs); give "
+                             "that scene (and the bake's --crease-angle)")
+
+
+def load_directional_mesh(bundle, mesh_path=None, bundle_path=None):
+    """The normal-mapped scene of a directional render or export, checked against ``bundle``
+    (:func:`check_directional`): ``mesh_path``, or the bake's recorded source file (as recorded,
+    else beside ``bundle_path``).  Raises one-line :class:`InputError` / :class:`BundleKindError`."""
+    from pathlib import Path
+
+    from ..fileio import check_input_file
+    from ..mesh import load_mesh
+
+    check_directional(bundle)
+    if mesh_path is None:
+        src = bundle.meta.get("source")
+        near = Path(bundle_path).parent / Path(str(src)).name if src and bundle_path is not None else None
+        if src and not Path(str(src)).is_file() and near is not None and near.is_file():
+            src = str(near)
+        if not src or not Path(str(src)).is_file():
+            raise InputError("--directional needs the normal-mapped scene the bundle was baked from; give it with "
+                             "--mesh SCENE" + (f" (the bake's source '{src}' is not there)" if src else ""))
+        mesh_path = str(src)
+    check_input_file(mesh_path, "mesh")
+    m = load_mesh(mesh_path, crease_angle=bundle.meta.get("crease_angle", 30.0))
+    check_directional(bundle, m)
+    return m
+
+
+class DirectionalRenderer:
+    """A view of a glossy texel bundle shaded with the per-pixel normal (``prtkit render --directional``).
+
+    The drop-in counterpart of :class:`prtkit.render.Renderer` for the CLI's render and turntable:
+    :meth:`render` takes the lighting, a mode of :data:`DIRECTIONAL_MODES` and the same background
+    arguments; supersampling renders ``ssaa`` x ``ssaa`` subpixels and averages them.  Emitters add
+    their light as in :class:`prtkit.render.Renderer` (:meth:`DirectionalView.render`).
+    """
+
+    def __init__(self, bundle, mesh, camera, width: int, height: int, *, ssaa: int = 1):
+        from .raster import project_vertices, rasterize_mesh
+
+        check_directional(bundle, mesh)
+        self.bundle, self.camera, self.width, self.height, self.ssaa = bundle, camera, int(width), int(height), int(ssaa)
+        W, H = self.width * self.ssaa, self.height * self.ssaa
+        raster = rasterize_mesh(bundle.positions, bundle.faces, camera, W, H)
+        clip = project_vertices(bundle.positions, camera.view_projection(W, H))
+        self.view = DirectionalView(bundle, mesh, raster, clip)
+        self.mask = raster.mask
+        self._rays = None
+
+    def render(self, light, *, mode: str = "full", background=None, background_rotation=None, sun=None,
+               sun_samples: int = 16, **brdf) -> np.ndarray:
+        """``(height, width, 3)`` float32 linear radiance; ``background`` as :meth:`Renderer.render`'s
+        (no runtime ``sun``, no glossy ``brdf`` parameters: the cosine lobe is the shading)."""
+        import math
+
+        from .. import sh
+        from .background import equirect_background
+        from .lighting import light_coeffs
+
+        if mode not in DIRECTIONAL_MODES:
+            raise InputError(f"--directional renders modes {', '.join(DIRECTIONAL_MODES)}, not {mode!r}")
+        if sun is not None:
+            raise InputError("the directional option does not draw a runtime sun; drop --sun / --time")
+        if brdf:
+            raise InputError(f"--brdf-param {', '.join(brdf)}: the directional option shades the diffuse (cosine) "
+                             "lobe only; drop it")
+        img = self.view.render(light, DIRECTIONAL_MODES[mode])
+        if background is not None:
+            empty = ~self.mask
+            if isinstance(background, str):
+                l = light_coeffs(light)
+                if self._rays is None:
+                    self._rays = self.camera.pixel_rays(self.width * self.ssaa, self.height * self.ssaa)
+                img[empty] = (sh.basis(int(round(math.sqrt(l.shape[0]))), self._rays[empty]) @ l).astype(np.float32)
+            elif np.asarray(background).ndim == 1:
+                img[empty] = np.asarray(background, np.float32)
+            else:
+                equirect_background(np.asarray(background, np.float32), self.camera, self.mask, background_rotation,
+                                    out=img)
+        if self.ssaa > 1:
+            s = self.ssaa
+            img = img.reshape(self.height, s, self.width, s, 3).mean(axis=(1, 3), dtype=np.float64).astype(np.float32)
+        return np.ascontiguousarray(img, dtype=np.float32)
+
+    def coverage(self) -> np.ndarray:
+        """(height, width) float32 fraction of each pixel's samples covered by the mesh."""
+        m = self.mask.astype(np.float32)
+        s = self.ssaa
+        return m.reshape(self.height, s, self.width, s).mean(axis=(1, 3)) if s > 1 else m
 
 
 def pixel_normals(bundle, mesh, fid: np.ndarray, bary: np.ndarray) -> np.ndarray:

@@ -318,8 +318,13 @@ class Renderer:
         vals = vertex_radiance(self.bundle, light, mode, self.view_dirs, cache=self._cache, **brdf)
         if sun is not None and mode not in ("unshadowed", "direct"):
             vals = vals + self._sun_bounce(sun, brdf, mode)
-        if "emission" in self.bundle.arrays and self.albedo is not None:     # light of emitters (constant)
-            vals = vals + self.bundle.arrays["emission"].astype(np.float64)
+        if "emission" in self.bundle.arrays:
+            if self.albedo is not None:       # diffuse rows: the emitters' light, before the albedo
+                vals = vals + self.bundle.arrays["emission"].astype(np.float64)
+            else:                             # glossy rows are exit radiance with the emitters' terms in
+                # them; the emitter's own L_e is drawn sharp per pixel below (self.emitted), not
+                # interpolated from its rows
+                vals = vals - self.bundle.arrays["emitted"].astype(np.float64)
         img = self._rows_to_pixels(vals)
         if sun is not None and not sun.is_night:
             if self.albedo is not None:       # diffuse: irradiance / pi, the albedo multiplies below

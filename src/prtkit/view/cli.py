@@ -26,7 +26,10 @@ from .server import is_loopback, serve
                    "objects you drag around (a sphere and the spot cow, or --object).")
 @click.option("--object", "objects", multiple=True, type=click.Path(dir_okay=False),
               help="With --probes: a mesh (.obj, .ply, .stl, .off, .glb) to drag around, lit by the probes; repeatable.")
-def view(bundle, envs, port, host, open_browser, verbose, probes, objects):
+@click.option("--mesh", "mesh", default=None, type=click.Path(dir_okay=False),
+              help="A glossy texel bundle's normal-mapped scene, for the page's directional option (the normal map "
+                   "per pixel, as prtkit render --directional); default: the bake's source scene when it is there.")
+def view(bundle, envs, port, host, open_browser, verbose, probes, objects, mesh):
     """Relight BUNDLE in real time in a web browser (WebGL2).
 
     Prints the URL and serves until Ctrl-C.  Shift-drag rotates the lighting; drop any .hdr file
@@ -35,7 +38,7 @@ def view(bundle, envs, port, host, open_browser, verbose, probes, objects):
     raw and H-matrix ones by this server each frame (the printout says which).
     """
     server, url = serve(bundle, port, host=host, envs=envs, background=False, verbose=verbose, probes=probes,
-                        objects=objects)
+                        objects=objects, mesh=mesh)
 
     def _terminate(signum, frame):
         raise KeyboardInterrupt

@@ -61,9 +61,10 @@ def _wire_array(name: str, arr: np.ndarray) -> tuple[str, bytes]:
 
     Floats go as float32 (vertex ``colors`` included), integer indices as uint32 (cluster ids,
     faces and ``face_material`` are validated non-negative by the bundle), the sRGB textures
-    (``texture`` of a v1 bundle, ``texture_<i>`` of a v2 scene) as uint8.
+    (``texture`` of a v1 bundle, ``texture_<i>`` of a v2 scene) and the linear normal maps of the
+    directional option (``normalmap_<i>``, :mod:`prtkit.view.directional`) as uint8.
     """
-    if name == "texture" or (name.startswith("texture_") and name[len("texture_"):].isdigit()):
+    if name == "texture" or any(name.startswith(k) and name[len(k):].isdigit() for k in ("texture_", "normalmap_")):
         return "uint8", np.ascontiguousarray(arr, dtype=np.uint8).tobytes()
     kind = arr.dtype.kind
     if kind == "f":
@@ -176,9 +177,14 @@ class ViewData:
         A prtkit bundle; a missing, truncated or corrupt file raises a :class:`PrtkitError`.
     envs : list of paths
         Environment maps offered in the viewer's picker, after the embedded default.
+    mesh : path, optional
+        Glossy SH texel bundles: the normal-mapped scene they were baked from, for the page's
+        directional option (:mod:`prtkit.view.directional`); default: the bake's recorded source
+        when it is there and has a normal map.
     """
 
-    def __init__(self, bundle_path, envs=(), *, include_default_env: bool = True, probes=None, objects=()):
+    def __init__(self, bundle_path, envs=(), *, include_default_env: bool = True, probes=None, objects=(),
+                 mesh=None):
         from ..bundle import load
 
         p = check_input_file(bundle_path, "bundle")
@@ -225,6 +231,17 @@ class ViewData:
         scene = {"protocol": PROTOCOL_VERSION, "name": p.name, "meta": meta, "arrays": table, "envs": env_list}
         if bundle.kind == "glossy":
             scene["brdf"] = _glossy_scene(bundle, self.arrays, table)
+        # glossy SH texel bundles of a normal-mapped scene: the per-pixel normal map (directional.py)
+        from .directional import directional_mesh, directional_payload
+
+        dmesh = directional_mesh(bundle, p, mesh)
+        if dmesh is not None:
+            scene["directional"], extra = directional_payload(bundle, dmesh)
+            for name, arr in extra.items():
+                dtype, raw = _wire_array(name, arr)
+                self.arrays[name] = raw
+                table[name] = {"dtype": dtype, "shape": [int(s) for s in arr.shape], "nbytes": len(raw),
+                               "url": f"/api/array/{name}"}
         if self.pixel is not None:
             scene["pixel_basis"] = self.pixel.describe()
         #: ``--probes`` (probes.py): the probe grid and dynamic objects, {url path: bytes}.
@@ -501,7 +518,7 @@ def check_port(port) -> int:
 
 def serve(bundle_path, port: int = 0, *, host: str = "127.0.0.1", envs=(), background: bool = True,
           verbose: bool = False, include_default_env: bool = True, probes=None,
-          objects=()) -> tuple[ViewServer, str]:
+          objects=(), mesh=None) -> tuple[ViewServer, str]:
     """Start the viewer server for ``bundle_path``: returns ``(server, url)``.
 
     Parameters
@@ -522,9 +539,13 @@ def serve(bundle_path, port: int = 0, *, host: str = "127.0.0.1", envs=(), backg
         lights dynamic objects from it (:mod:`prtkit.view.probes`).
     objects : sequence of paths
         Dynamic object meshes for the probes (default: a sphere and the spot cow).
+    mesh : path, optional
+        A glossy SH texel bundle's normal-mapped scene, for the page's directional option
+        (default: the bake's recorded source when it has a normal map).
     """
     port = check_port(port)
-    data = ViewData(bundle_path, envs, include_default_env=include_default_env, probes=probes, objects=objects)
+    data = ViewData(bundle_path, envs, include_default_env=include_default_env, probes=probes, objects=objects,
+                    mesh=mesh)
     server = ViewServer(data, host, port, verbose=verbose)
     if background:
         server.start_background()

@@ -5,6 +5,8 @@
 //   check(scene)                 throws if scene.json lacks what the kind needs
 //   order(meta)                  the SH order the page lights with (its rotation, the arrow)
 //   geometry(b, geom)            async: the `albedo` attribute and the kind's own attributes
+//   finishGeometry(b, geom, grouped)  optional, async: the geometry to draw, from the indexed one
+//                                (grouped: materials.js groupFacesByMaterial's faces, groups, order)
 //   prepare(b)                   kind facts the material needs (glossy: the per-pixel lobe)
 //   shaders(b)                   {vertexShader, fragmentShader}: the kind's GLSL chunks composed
 //   attach(b, material)          async: per-kind data on the GPU (material.uniforms, .defines);

@@ -52,7 +52,7 @@ async function buildGeometry(b, kind) {
   for (const g of grouped.groups) geom.addGroup(g.start, g.count, g.materialIndex);
   geom.computeBoundingSphere();
   geom.setAttribute('normal', new THREE.BufferAttribute(normals, 3));
-  return geom;
+  return kind.finishGeometry ? kind.finishGeometry(b, geom, grouped) : geom;
 }
 
 // Every mesh material has the same uniforms (main.js sets them whatever the kind); samplers start
@@ -122,6 +122,7 @@ export async function loadBundle(scene, renderer, host, { errMax }) {
     kind, geom, material, materials, avail, labels: kind.labels(b, avail), hiddenModes: kind.hiddenModes,
     info: infoLine(b, kind),
     state: { order: b.order, n2: b.n2, rot: new SHRotation(b.order), glossy: b.glossy, perPixelPossible: b.perPixelPossible,
+      directionalPossible: !!b.directional,
       cpca: b.cpca, raw: b.raw, texel: b.texel, pixel: b.pixel, bounce: b.bounce },
   };
 }

@@ -118,6 +118,12 @@ void discardMasked() {
 }`,
 });
 
+/** Glossy bundles (the albedo is inside their BRDF): a MASK material's holes are discarded first. */
+export const maskDiscard = chunk('mask discard', {
+  uses: [alphaMask],
+  main: '  discardMasked();',
+});
+
 export const materialAlbedo = chunk('material albedo', {
   uses: [materialUniforms, alphaMask],
   fn: /* glsl */ `
@@ -143,13 +149,14 @@ vec3 materialEmission() {
 
 /**
  * The displayed colour: albedo x radiance x exposure, tone-mapped and sRGB-encoded.  A surface
- * shaded with its scene material (albedo 'materialAlbedo()') also adds its own emission, as
- * prtkit.render does: (albedo x radiance + L_e) x exposure.
+ * shaded with its scene material (albedo 'materialAlbedo()', or `emits` true: glossy bundles, whose
+ * radiance is exit radiance with the albedo inside) also adds its own emission, as prtkit.render
+ * does: (albedo x radiance + L_e) x exposure.
  */
-export function display(albedo, radiance) {
-  const own = albedo === 'materialAlbedo()';
+export function display(albedo, radiance, emits = albedo === 'materialAlbedo()') {
+  const own = emits;
   const lin = own ? `(${albedo} * ${radiance} + materialEmission())` : `${albedo} * ${radiance}`;
-  return chunk(`display ${albedo} * ${radiance}`, {
+  return chunk(`display ${albedo} * ${radiance}${own ? ' + L_e' : ''}`, {
     uses: [toneMap, exposure, fragmentOutput, ...(own ? [materialEmission] : [])],
     tail: `  fragColor = vec4(srgbEncode(toneMap(${lin} * uExposure)), 1.0);`,
   });

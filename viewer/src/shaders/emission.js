@@ -6,14 +6,16 @@
 // prtkit.render adds it to the row values before they are interpolated (vertex rows) or filtered
 // through the lightmap stencil (texel rows).  materials.js attachMaterialData uploads `emission`
 // as a row-indexed RGBA32F data texture (rgb = the term) and turns uHasRowEmission on; the error
-// mode compares the transfer alone and leaves it out.
+// mode compares the transfer alone and leaves it out.  Glossy bundles shade exit radiance (the
+// albedo inside the BRDF), so their term is uploaded already multiplied by the row's albedo,
+// albedo x emission (prtkit.relight.terms.emission_exit_radiance), and added the same way.
 import { chunk } from './compose.js';
 import { dataFetch, modeUniform } from './common.js';
 
 const rowEmissionData = chunk('row emission data', {
   uses: [dataFetch],
   decl: /* glsl */ `
-uniform bool uHasRowEmission;  // the bundle has emitters (diffuse bundles): add their constant light
+uniform bool uHasRowEmission;  // the bundle has emitters: add their constant light
 uniform sampler2D uRowEmission;  // RGBA32F, one texel per row: rgb = emission (before albedo)`,
 });
 

@@ -7,8 +7,11 @@
 // prtkit.render) or per pixel.  The fragment shader multiplies E by the pixel's material albedo.
 import { chunk } from './compose.js';
 import { dataFetch, modeUniform, lighting, rawData, rawTransfer, cpcaTable, shBasis, errorColour, fragmentOutput,
-  toneMap, exposure } from './common.js';
+  toneMap, exposure, materialEmission } from './common.js';
 import { vertexRowEmission } from './emission.js';
+import { phongLobe, ggxLobe } from './lobes.js';
+
+export { phongLobe } from './lobes.js';
 
 // ---------------------------------------------------------------- vertex stage
 export const vertexIO = chunk('vertex-row vertex IO', {
@@ -80,16 +83,6 @@ export const serverIrradiance = chunk('server irradiance', {
   main: '  vE = irradiance;',
 });
 
-export const phongLobe = chunk('Phong lobe', {
-  decl: /* glsl */ `
-uniform bool uPerPixel;        // glossy: lobe per pixel (else per vertex, as prtkit.render)
-uniform vec3 uCamPos;          // world-space eye, for the view direction
-uniform float uCosA[ORDER];    // (1/pi) sqrt(4pi/(2l+1)) z_l of max(0, cos): diffuse response
-uniform float uPhongA[ORDER];  // sqrt(4pi/(2l+1)) z_l of the normalised Phong lobe
-uniform vec3 uKs;              // Phong lobe albedo per channel
-uniform bool uDiffuse;         // include albedo * irradiance`,
-});
-
 const glossyCpca = /* glsl */ `
   if (uMode == 0) {  // CPCA: per-cluster tables (M_k,j l) built on the CPU each frame
     int base = k * (P + 1);
@@ -117,10 +110,20 @@ vec3 glossyL(int v, int i, int k) {${cpca ? glossyCpca : ''}
 }
 
 const glossyExit = /* glsl */ `
-// Exit radiance toward the eye (prtkit.relight.glossy_exit_radiance, Phong):
-// albedo (d(n) . L) + k_s (s(r) . L), r = 2 (n.v) n - v, no specular when n.v <= 0.
+// Exit radiance toward the eye (prtkit.relight.glossy_exit_radiance).  Phong:
+// albedo (d(n) . L) + k_s (s(r) . L), r = 2 (n.v) n - v, no specular when n.v <= 0.  GGX (uGgx):
+// the vertex's own lobe (shaders/lobes.js ggxExit; uGgxRows: (j, f, w_d) and F0 of each row).
 vec3 glossyExit(int v) {
   vec3 n = normalize(normal), vd = normalize(uCamPos - position);
+  if (uGgx) {
+    int kc = clusterOf(v);
+    float Lf[3 * N2];
+    for (int i = 0; i < N2; i++) {
+      vec3 L = glossyL(v, i, kc);
+      Lf[3 * i] = L.r; Lf[3 * i + 1] = L.g; Lf[3 * i + 2] = L.b;
+    }
+    return ggxExit(n, vd, albedo, texelFetch(uGgxRows, at(2 * v), 0).xyz, texelFetch(uGgxRows, at(2 * v + 1), 0).xyz, Lf);
+  }
   float cv = dot(n, vd);
   float yn[N2], yr[N2];
   shBasis(n, yn);
@@ -158,8 +161,9 @@ const glossyMain = /* glsl */ `
 /** Glossy bundles, vertex stage: the exit radiance per vertex, or L_p for the per-pixel lobe. */
 export function glossyVertex(cpca) {
   return chunk(`glossy vertex${cpca ? ' (CPCA)' : ''}`, {
-    uses: [glossyTransfer(cpca), shBasis, phongLobe],
+    uses: [glossyTransfer(cpca), shBasis, phongLobe, ggxLobe],
     decl: /* glsl */ `
+uniform sampler2D uGgxRows;    // RGBA32F, 2 texels per row: (j, f, w_d, 0), (F0, 0) (view/glossy.py ggx_rows)
 in vec3 normal;
 out vec4 vL[NV];               // per-pixel glossy: L_p packed, coefficient i channel c at 3i+c
 out vec3 vPos;
@@ -208,9 +212,13 @@ vec3 glossyPixel() {
   return (uDiffuse ? vAlbedo * irr : vec3(0.0)) + (cv > 0.0 ? uKs * spec : vec3(0.0));
 }`;
 
-/** Glossy bundles, fragment stage: the per-pixel lobe when it is on (vE is exit radiance else). */
+/**
+ * Glossy bundles, fragment stage: the per-pixel lobe when it is on (vE is exit radiance else).
+ * vE holds the emitters' constant light albedo x emission of the rows either way (shaders/
+ * emission.js: the lobe's L_p goes through vL), and an emitter adds its own L_e.
+ */
 export const glossyFragment = chunk('glossy fragment', {
-  uses: [shBasis, phongLobe, toneMap, exposure, fragmentOutput],
+  uses: [shBasis, phongLobe, toneMap, exposure, fragmentOutput, materialEmission],
   decl: /* glsl */ `
 in vec4 vL[NV];
 in vec3 vPos;
@@ -218,7 +226,7 @@ in vec3 vN;`,
   fn: glossyPixel,
   main: /* glsl */ `
   if (uPerPixel) {
-    fragColor = vec4(srgbEncode(toneMap(glossyPixel() * uExposure)), 1.0);
+    fragColor = vec4(srgbEncode(toneMap((glossyPixel() + vE + materialEmission()) * uExposure)), 1.0);
     return;
   }`,
 });
