@@ -9,7 +9,7 @@ base-colour alpha is tests/test_alpha_masks.py's 4 x 4 checkerboard (cutoff 0.5)
 (order 2, one bounce, holes honoured by the bake) and compressed with ``sun_split``.  The sun is
 nearly overhead (the equator at the March equinox, 12:07 UTC: elevation about 89.6 degrees), the
 camera low under the card.  The oracle is analytic in the holes: ``prtkit.render`` with that sun
-(its shadow rays see the card opaque: a solid shadow) plus, on the floor pixels whose ray toward
+and the card made OPAQUE (a solid shadow) plus, on the floor pixels whose ray toward
 the sun's centre leaves through a hole of the card (prtkit.mesh.alpha coverage at the hit's UV),
 the sun's unblocked direct light ``albedo E max(0, n.s) / pi``.  What is proved, on the floor,
 away from the shadow's check edges (+-2 px: a shadow map's PCF and rays differ there):
@@ -18,7 +18,8 @@ away from the shadow's check edges (+-2 px: a shadow map's PCF and rays differ t
   (display-linear mean 2.5e-3, p99 6e-3), in the holes' light and in the solid checks' shadow;
 * the part of the card's shadow footprint the page shows lit is the checkerboard's hole fraction
   (analytic 0.5 of the footprint; within 0.05), where a solid shadow would give 0;
-* sensitivity: the CPU's solid shadow is far from the page in the holes.
+* sensitivity: the CPU's solid shadow is far from the page in the holes;
+* ``prtkit.render`` of the masked card (its sun rays pass the holes) equals the oracle too.
 """
 
 from __future__ import annotations
@@ -98,8 +99,21 @@ def through_holes(bundle, p, s) -> tuple[np.ndarray, np.ndarray]:
     return under, under & (cov < at.cutoff[1])
 
 
+def opaque_copy(bundle):
+    """The bundle with every MASK / BLEND material made OPAQUE (a fresh Bundle: no cached tables)."""
+    import copy
+
+    from prtkit.bundle import Bundle
+
+    meta = copy.deepcopy(dict(bundle.meta))
+    for m in meta.get("materials") or []:
+        m["alpha_mode"] = "OPAQUE"
+    return Bundle(meta, dict(bundle.arrays))
+
+
 def test_sun_shadow_map_has_the_cards_holes(scene):
     from prtkit.envmap import Sun, project, sky_environment
+    from prtkit.relight.sun import visibility_at
     from prtkit.render import Camera, Renderer, decode_srgb, tonemap
     from scipy.ndimage import binary_dilation, binary_erosion
 
@@ -119,13 +133,19 @@ def test_sun_shadow_map_has_the_cards_holes(scene):
 
     r = Renderer(b, cam, *SIZE)
     l = np.asarray(project(sky_environment(sun, 3.0, 0.3, height=64), b.order), np.float64)
-    solid_shadow = r.render(l, mode="compressed", sun=sun, sun_samples=16).astype(np.float64)
     p, n = r.surface_points()
+    # the solid shadow: the card's holes closed for the sun's rays (the same bundle made OPAQUE),
+    # at this view's own pixels (the CPU frame with full disk rays, less what the holes let through)
+    E = np.asarray(sun.irradiance, np.float64).reshape(1, 3)
+    vis_solid = visibility_at(opaque_copy(b), p, n, sun, samples=16)
+    vis_holes = visibility_at(b, p, n, sun, samples=16)
+    solid_shadow = r.render(l, mode="compressed", sun=sun, sun_samples=16, sun_shadows="full").astype(np.float64)
+    solid_shadow[r.mask] -= (vis_holes - vis_solid)[:, None] * E / np.pi * r.albedo[r.mask]
     floor = b.face_material[r.raster.face_id[r.mask]] == 0
     under, hole = through_holes(b, p, s)
     hole &= floor
     # the light the card's holes let through: the unshadowed direct term minus the CPU's (blocked)
-    extra = (r.sun_direct(sun, 16, "none") - r.sun_direct(sun, 16, "full")) / np.pi
+    extra = r.sun_direct(sun, 16, "none") / np.pi - vis_solid[:, None] * E / np.pi
     oracle = solid_shadow.copy()
     oracle[r.mask] += np.where(hole[:, None], extra, 0.0) * r.albedo[r.mask]
     unblocked = solid_shadow.copy()                 # the floor as if the card cast no shadow at all
@@ -162,4 +182,10 @@ def test_sun_shadow_map_has_the_cards_holes(scene):
     assert abs(analytic - 0.5) < 0.1 and abs(lit_fraction - analytic) < 0.05, (lit_fraction, analytic)
     # sensitivity: the CPU's solid shadow is far from the page in the holes
     assert region_diff(gpu, cpu_solid, keep & H)[0] > 10 * MEAN_TOL
+    # and prtkit.render itself (its sun rays pass the holes, prtkit.relight.sun) is the oracle too
+    cpu = tonemap(r.render(l, mode="compressed", sun=sun, sun_samples=16).astype(np.float64) * scale, "aces")
+    d3 = np.abs(cpu - want)[keep]
+    m3, q3 = float(d3.mean()), float(np.percentile(d3, 99))
+    print(f"  prtkit.render vs the oracle: mean {m3:.2e}, p99 {q3:.2e}")
+    assert m3 < MEAN_TOL and q3 < P99_TOL, (m3, q3)
     v.js("async (s) => prtkit.setTimeOfDay(s)", {"on": False})

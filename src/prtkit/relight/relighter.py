@@ -253,9 +253,11 @@ class Relighter:
 
     def _add_sun_bounce(self, res, sun):
         """``res + albedo * sun_bounce(sun)`` (diffuse).  With the compiled bounce frame of a
-        sun-split compression the albedo multiply is fused into that kernel, written into a buffer
-        kept for the next frame and added in place to ``res`` (the fresh array of this frame's
-        ``_run``): the same float64 operations, so the same bits, without three (V, 3) temporaries."""
+        sun-split compression the bounce is written into a buffer kept for the next frame,
+        multiplied by the albedo there and added in place to ``res`` (the fresh array of this
+        frame's ``_run``): the same float64 operations, so the same bits, without three (V, 3)
+        temporaries.  (The kernel is not handed the albedo: it would fold an albedo constant per
+        cluster into its table, which rounds differently from the per-row product.)"""
         from .kernels import diffuse_frame
         from .sun import check_sun
 
@@ -266,7 +268,8 @@ class Relighter:
         buf = self.__dict__.get("_sun_bounce_buf")
         if buf is None:
             buf = self._sun_bounce_buf = np.empty((self.n_vertices, 3))
-        diffuse_frame(frames[0], self._sun_light(sun), frames[1], self._albedo32, threads=self.threads, out=buf)
+        diffuse_frame(frames[0], self._sun_light(sun), frames[1], threads=self.threads, out=buf)
+        np.multiply(buf, self.albedo, out=buf)
         res += buf
         return res
 
