@@ -3,7 +3,7 @@
 Oracles: ``shade_reference`` (numpy exit form) for :func:`exit_shade_fast`; ``Response.apply`` on
 the numpy-reconstructed transferred radiance, with the response vectors of ``build_response``
 (independent numpy code: ``rotate_zonal`` of the Phong lobe, ``cosine_lobe``) for
-:func:`glossy_cpca_camera` and :func:`glossy_cpca_fast`.  Tolerances: float64 paths to 1e-12 of
+:func:`glossy_cpca_camera`.  Tolerances: float64 paths to 1e-12 of
 the largest output (sums of ~250 float64 products); float32 paths to 1e-5 (a few float32 ulps,
 2^-24 ~ 6e-8, of each of ~250 terms of size up to the largest output).  Weight counts P that are
 and are not multiples of 4 cover both passes of the accumulation.
@@ -11,7 +11,6 @@ and are not multiples of 4 cover both passes of the accumulation.
 
 from __future__ import annotations
 
-import math
 
 import numpy as np
 import pytest
@@ -21,8 +20,7 @@ from prtkit.brdf.lobes import cosine_lobe
 from prtkit.brdf.model import resolve_brdf
 from prtkit.brdf.response import build_response, normalised_normals
 from prtkit.relight.exit_transfer import local_views, shade_reference
-from prtkit.relight.glossy_kernels import exit_shade_fast, glossy_cpca_camera, glossy_cpca_fast, padded_table
-from prtkit.relight.kernels import glossy_cpca
+from prtkit.relight.glossy_kernels import exit_shade_fast, glossy_cpca_camera, padded_table
 
 TOL = {"float64": 1e-12, "float32": 1e-5}
 
@@ -128,26 +126,6 @@ def test_phong_camera_kernel_is_the_incident_form(P, precision):
     _, (_, spec3) = incident_reference(U, cluster, weights, nrm, v, nod, order)
     assert np.all(i3 == 0.0)
     close(s3, spec3, TOL[precision])
-
-
-@pytest.mark.parametrize("kw", BRDFS)
-@pytest.mark.parametrize("precision", ["float64", "float32"])
-def test_glossy_cpca_fast_is_glossy_cpca(kw, precision):
-    order = 4
-    pos, nrm, cluster, weights, cam = scene(P=7, seed=20)
-    K = int(cluster.max()) + 1
-    U = np.random.default_rng(6).normal(size=(K, 8, 3, order * order))
-    v = cam[None] - pos
-    v /= np.linalg.norm(v, axis=1, keepdims=True)
-    resp = build_response(nrm, v, order, resolve_brdf(None, **kw))
-    alb = np.random.default_rng(7).uniform(0.2, 0.8, (len(pos), 3))
-    for a in (None, alb):
-        ref = glossy_cpca(cluster, weights, U, resp, a, kernel="numpy")
-        got = glossy_cpca_fast(cluster, weights, U, resp, a, precision=precision)
-        for x, y in zip(got if a is None else (got,), ref if a is None else (ref,)):
-            close(x, y, TOL[precision])
-        two = glossy_cpca_fast(cluster, weights, U, resp, a, precision=precision, threads=2)
-        assert np.array_equal(np.asarray(two), np.asarray(got))
 
 
 def test_camera_on_a_vertex_gives_nan_rows():

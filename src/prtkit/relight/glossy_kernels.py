@@ -15,8 +15,6 @@ vectors:
   ``r_p = 2 (n.v) n - v`` (``f_lm = sqrt(4 pi/(2l+1)) z_l``, zero when ``n.v <= 0``) - the
   response of :func:`prtkit.brdf.response.build_response`, formed in the frame's row loop instead
   of by numpy per camera;
-* incident form with given response vectors (:func:`glossy_cpca_fast`, the drop-in for
-  :func:`prtkit.relight.kernels.glossy_cpca`): any BRDF whose response has Q = 1 or 2 vectors.
 
 What makes them faster than the first kernels (:func:`prtkit.relight.exit_transfer.exit_shade`,
 :func:`prtkit.relight.kernels.glossy_cpca`; figures in :mod:`.exit_transfer`):
@@ -49,7 +47,7 @@ from ..sh import recurrence_tables
 from ..sh.basis_numba import basis_at
 from .kernel_rows import split_rows, store_glossy
 
-__all__ = ["PRECISIONS", "padded_table", "exit_shade_fast", "glossy_cpca_fast", "glossy_cpca_camera", "phong_factors"]
+__all__ = ["PRECISIONS", "padded_table", "exit_shade_fast", "glossy_cpca_camera", "phong_factors"]
 
 
 #: Precisions of the fast kernels: float64 (the default; the numpy references' numbers to ~1e-15)
@@ -240,51 +238,6 @@ def _phong_rows_fast(cluster, weights, U, n2, normals, dvec, has_diffuse, points
         store_glossy(out_a, out_b, p, albedo, fused, np.float64(d0), np.float64(d1), np.float64(d2), s0, s1, s2)
 
 
-@njit(cache=True, nogil=True, boundscheck=False, fastmath={"contract", "reassoc"})
-def _response_rows_fast(cluster, weights, U, n2, dvec, has_diffuse, svec, mix, albedo, fused, zero, out_a, out_b,
-                     start, stop):  # pragma: no cover - compiled
-    # Incident form with given response vectors (float64 d (V, n2), s (V, Q, n2), Q = 1 or 2).
-    e = np.empty(U.shape[2], U.dtype)
-    two = svec.shape[1] == 2
-    for p in range(start, stop):
-        _accumulate(U, cluster[p], weights, p, e, zero)
-        d0 = 0.0
-        d1 = 0.0
-        d2 = 0.0
-        a0 = 0.0
-        a1 = 0.0
-        a2 = 0.0
-        b0 = 0.0
-        b1 = 0.0
-        b2 = 0.0
-        for i in range(n2):
-            x0 = np.float64(e[i])
-            x1 = np.float64(e[n2 + i])
-            x2 = np.float64(e[2 * n2 + i])
-            if has_diffuse:
-                di = dvec[p, i]
-                d0 += di * x0
-                d1 += di * x1
-                d2 += di * x2
-            s = svec[p, 0, i]
-            a0 += s * x0
-            a1 += s * x1
-            a2 += s * x2
-            if two:
-                s = svec[p, 1, i]
-                b0 += s * x0
-                b1 += s * x1
-                b2 += s * x2
-        sp0 = mix[0, 0] * a0
-        sp1 = mix[0, 1] * a1
-        sp2 = mix[0, 2] * a2
-        if two:
-            sp0 += mix[1, 0] * b0
-            sp1 += mix[1, 1] * b1
-            sp2 += mix[1, 2] * b2
-        store_glossy(out_a, out_b, p, albedo, fused, d0, d1, d2, sp0, sp1, sp2)
-
-
 # ------------------------------------------------------------------------------ python entry points
 def _outputs(V: int, albedo):
     out_a = np.empty((V, 3))
@@ -308,25 +261,6 @@ def exit_shade_fast(cluster, weights, U, frames, bm, *, positions=None, camera=N
     out_a, out_b, alb = _outputs(V, albedo)
     split_rows(_exit_rows_fast, V, threads, cluster, np.ascontiguousarray(weights, dtype=np.float32), padded_table(U, precision),
                R, frames, pts, cam, use_cam, bm.mix, bm.has_diffuse, bm.view_order, a_tab, b_tab, pmm, qtab,
-               alb, albedo is not None, PRECISIONS[precision](0.0), out_a, out_b)
-    return (out_a, out_b) if albedo is None else out_a
-
-
-def glossy_cpca_fast(cluster, weights, U, response, albedo=None, *, kernel: str = "numba", threads: int = 1,
-                     precision: str = "float64"):
-    """Drop-in for :func:`prtkit.relight.kernels.glossy_cpca` (same signature and result, to the
-    rounding of ``precision`` in the accumulation of ``L_p``; float64 response dots).  Responses
-    other than 1 or 2 vectors per row, and ``kernel="numpy"``, go to that function."""
-    if kernel != "numba" or response.specular.shape[1] not in (1, 2):
-        from .kernels import glossy_cpca
-
-        return glossy_cpca(cluster, weights, U, response, albedo, kernel=kernel, threads=threads)
-    K, J, _, n2 = U.shape
-    V = cluster.shape[0]
-    has_d = response.diffuse is not None
-    out_a, out_b, alb = _outputs(V, albedo)
-    split_rows(_response_rows_fast, V, threads, cluster, np.ascontiguousarray(weights, dtype=np.float32), padded_table(U, precision),
-               n2, response.diffuse if has_d else np.zeros((1, n2)), has_d, response.specular, response.mix,
                alb, albedo is not None, PRECISIONS[precision](0.0), out_a, out_b)
     return (out_a, out_b) if albedo is None else out_a
 
