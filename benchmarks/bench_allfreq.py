@@ -556,6 +556,31 @@ def raw_product(T: np.ndarray, l: np.ndarray, albedo: np.ndarray) -> np.ndarray:
     return albedo.astype(np.float64) * out
 
 
+def cached_bunny_bake(N: int, samples: int, seed: int):
+    """``(bundle, bake seconds)``: the bunny's cube-map bake, cached under benchmarks/out with the
+    seconds its bake took (and the load then) beside it, so a re-run for the frame timings on a quiet
+    machine does not pay two ~5 min bakes again.  The bake is deterministic (same inputs and seed,
+    same bytes), so a cached bundle is the one a fresh bake would give; the mesh's bytes are part of
+    the key."""
+    import hashlib
+
+    digest = hashlib.sha256(BUNNY_MESH.read_bytes()).hexdigest()[:12]
+    stem = OUT / f"bench_allfreq_bunny-c{N}-s{samples}-seed{seed}-{digest}"
+    path, side = stem.with_suffix(".prt"), stem.with_suffix(".json")
+    if path.exists() and side.exists():
+        info = json.loads(side.read_text())
+        print(f"bunny: cached bake {path.name} (baked in {info['seconds']:.1f} s at load {info['load_avg']})", flush=True)
+        return prtkit.load(path), float(info["seconds"])
+    la = load_avg()
+    t0 = time.perf_counter()
+    b = prtkit.bake(str(BUNNY_MESH), basis=f"cubemap:{N}", samples=samples, albedo=ALBEDO, seed=seed)
+    seconds = time.perf_counter() - t0
+    OUT.mkdir(parents=True, exist_ok=True)
+    b.save(path)
+    atomic_write_bytes(side, json.dumps({"seconds": seconds, "load_avg": [la, load_avg()]}).encode())
+    return b, seconds
+
+
 def bunny_part(quick: bool) -> dict:
     """The bunny comparison at cubemap:32 (cubemap:8 with --quick) under two lightings."""
     from prtkit.envmap.io import read_image
@@ -564,9 +589,7 @@ def bunny_part(quick: bool) -> dict:
     cfg = BUNNY["quick" if quick else "full"]
     N, S = cfg["N"], cfg["samples"]
     la_start = load_avg()
-    t0 = time.perf_counter()
-    cube = prtkit.bake(str(BUNNY_MESH), basis=f"cubemap:{N}", samples=S, albedo=ALBEDO, seed=SEED)
-    t_bake = time.perf_counter() - t0
+    cube, t_bake = cached_bunny_bake(N, S, SEED)
     T = cube.transfer[:, 0, :]                                  # (V, 6 N^2) float32, a view
     V, n = T.shape
     mesh = load_mesh(str(BUNNY_MESH))
@@ -584,8 +607,8 @@ def bunny_part(quick: bool) -> dict:
     B_raw = {k: raw_product(T, l, alb) for k, l in l_cube.items()}
 
     # ---- texel noise: a second bake with another seed (the estimator is unbiased per texel)
-    t0 = time.perf_counter()
-    cube2 = prtkit.bake(str(BUNNY_MESH), basis=f"cubemap:{N}", samples=S, albedo=ALBEDO, seed=SEED + 1)
+    cube2, t_bake2 = cached_bunny_bake(N, S, SEED + 1)
+    t0 = time.perf_counter() - t_bake2
     T2 = cube2.transfer[:, 0, :]
     num = den = 0.0
     for s in range(0, V, 4096):

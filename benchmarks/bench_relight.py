@@ -17,8 +17,9 @@ Side by side in one process (the machine is shared: every timing carries os.getl
   snorm16, snorm8), float64 or ``out=`` float32 output, one and two threads; and the
   **streaming bound** of each route (CPCA and raw), measured in the same rounds with the same
   threads: a compiled pass (``prtkit.relight.kernels.stream_bound``) that reads once the very
-  arrays the frame reads (``Relighter.streamed_arrays()``: cluster order int32 + the weights +
-  the cluster-order albedo unless it is constant per cluster; raw: the transfer + the albedo)
+  arrays the frame reads (``Relighter.streamed_arrays()``: P = 8, every bundle here, row order:
+  uint8 cluster ids + the weights + the albedo unless it is constant per cluster; other P,
+  cluster order: int32 order + the weights + the cluster-order albedo; raw: the transfer + the albedo)
   and overwrites a buffer of the frame's output shape and dtype - the same bytes, the same cache
   residency (the bunny's arrays sit in L2/L3, the 1M rows' do not) and the same write-allocate
   stores, so a frame cannot beat it except by timing noise.  (A large-array copy's GB/s is still
@@ -331,10 +332,15 @@ def diffuse_case(b: Bundle, ls, res_ratios: list, res_goals: list, label: str, *
         "best numpy raw product x albedo into a float64 buffer", min(ms["raw_same_f64_t1"], ms["raw_same_f64_t2"]),
         "Relighter CPCA default (float32 weights, float64 out, auto threads)",
         ms[f"cpca_float32_f64_t{d['auto_threads']}"], what="speed-up (ms / ms)")
-    b.exit_radiance(ls[0])
-    tm["bundle_exit_radiance_cpca"] = stable_time(lambda i: b.exit_radiance(ls[i % n]))
-    R["exit_radiance_vs_frame"] = ratio("Bundle.exit_radiance (CPCA)", tm["bundle_exit_radiance_cpca"]["ms"],
-                                        "Relighter.frame (CPCA, default)", ms[f"cpca_float32_f64_t{d['auto_threads']}"])
+    # the one-shot reference against the engine it caches, in the same interleaved rounds (both
+    # figures the fastest round: a median over a fastest round would charge the load to one side)
+    r_def = Relighter(b, use_compressed=True)
+    got = interleaved_times({"exit_radiance": lambda i: b.exit_radiance(ls[i % n]),
+                             "frame": lambda i: r_def.frame(ls[i % n])}, rounds=rounds, min_round_s=0.1)
+    tm["bundle_exit_radiance_cpca"] = got["exit_radiance"]
+    tm["relighter_frame_cpca_default"] = got["frame"]
+    R["exit_radiance_vs_frame"] = ratio("Bundle.exit_radiance (CPCA)", got["exit_radiance"]["min_ms"],
+                                        "Relighter.frame (CPCA, default), same rounds", got["frame"]["min_ms"])
     d["ratios"] = R
     for k, v in R.items():
         res_ratios.append({"name": f"{label}.{k}", **v})

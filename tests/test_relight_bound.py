@@ -112,11 +112,18 @@ def uniform_albedo_bundle(channels, seed, per_cluster: bool):
 @pytest.mark.parametrize("weights", ["float32", "float16", "snorm16", "snorm8"])
 @pytest.mark.parametrize("per_cluster", [True, False])
 @pytest.mark.parametrize("channels", [1, 3])
-def test_cpca_frame_with_the_albedo_in_the_table_matches_the_per_vertex_reference(weights, per_cluster, channels):
+@pytest.mark.parametrize("layout", ["rows", "clusters"])
+def test_cpca_frame_with_the_albedo_in_the_table_matches_the_per_vertex_reference(weights, per_cluster, channels,
+                                                                                 layout, monkeypatch):
+    import prtkit.relight.sh_relighter as shr
+
+    if layout == "clusters":                      # P = 8 bundles are held in row order by default
+        monkeypatch.setattr(shr, "ROW_LAYOUT_MIN_VERTICES", 1 << 62)
     b = uniform_albedo_bundle(channels, seed=6, per_cluster=per_cluster)
     l = random_light(seed=7)
     r = Relighter(b, use_compressed=True, weights=weights)
     st = r._stream
+    assert st.layout == layout
     assert (st.cluster_albedo(r._albedo32) is not None) == per_cluster
     # the reference multiplies each vertex by its own albedo, from the stored (decoded) weights
     E = diffuse_table(cluster_vectors(b), l)
@@ -126,7 +133,8 @@ def test_cpca_frame_with_the_albedo_in_the_table_matches_the_per_vertex_referenc
     # no albedo array is streamed when the table carries it
     arrays = r.streamed_arrays()
     assert len(arrays) == (2 if per_cluster else 3)
-    assert sum(a.nbytes for a in arrays) == st.order.nbytes + st.weights.nbytes + (0 if per_cluster else 12 * b.n_vertices)
+    index = st.ids if layout == "rows" else st.order          # uint8 cluster ids / int32 cluster order
+    assert sum(a.nbytes for a in arrays) == index.nbytes + st.weights.nbytes + (0 if per_cluster else 12 * b.n_vertices)
     # one and two threads, float32 out: the same bytes / the float64 frame rounded once
     two = Relighter(b, use_compressed=True, weights=weights, threads=2).frame(l)
     assert got.tobytes() == two.tobytes()

@@ -80,22 +80,29 @@ def test_row_order_layout_needs_eight_components():
         StreamingWeights(cluster, w, "float32", layout="diagonal")
 
 
-def test_relighter_holds_large_p8_bundles_in_row_order(monkeypatch):
+def test_relighter_holds_p8_bundles_in_row_order(monkeypatch):
+    # every P = 8 bundle from ROW_LAYOUT_MIN_VERTICES rows (0: all); below it, and for other P,
+    # cluster order; both layouts give the same frame
     import prtkit.relight.sh_relighter as shr
     from prtkit.relight import Relighter
 
+    from test_relight_support import compressed_bundle
+
     b = uniform_albedo_bundle(1, seed=5, per_cluster=False)
     l = random_light(seed=6)
-    small = Relighter(b, use_compressed=True, weights="float16")
-    monkeypatch.setattr(shr, "ROW_LAYOUT_MIN_VERTICES", 1)
-    big = Relighter(b, use_compressed=True, weights="float16")
-    assert small._stream.layout == "clusters" and big._stream.layout == "rows"
+    rows = Relighter(b, use_compressed=True, weights="float16")
+    assert rows._stream.layout == "rows"
     q8 = Relighter(b, use_compressed=True, weights="snorm8")
     assert q8._stream.layout == "rows" and q8._stream.ids.dtype == np.uint8
     assert sum(x.nbytes for x in q8.streamed_arrays()) == b.n_vertices * (1 + 8 + 12)
-    arrays = big.streamed_arrays()
+    arrays = rows.streamed_arrays()
     assert sum(x.nbytes for x in arrays) == b.n_vertices * (1 + 16 + 12)
-    np.testing.assert_allclose(big.frame(l), small.frame(l), rtol=1e-12, atol=1e-14)
+    assert Relighter(compressed_bundle("diffuse", channels=1, K=7, P=5, seed=5),
+                     use_compressed=True)._stream.layout == "clusters"
+    monkeypatch.setattr(shr, "ROW_LAYOUT_MIN_VERTICES", b.n_vertices + 1)
+    clusters = Relighter(b, use_compressed=True, weights="float16")
+    assert clusters._stream.layout == "clusters"
+    np.testing.assert_allclose(rows.frame(l), clusters.frame(l), rtol=1e-12, atol=1e-14)
 
 
 def test_row_order_frame_takes_strided_albedo_and_output():

@@ -36,22 +36,27 @@ BLOCK_BYTES = 4 * 2 ** 20
 
 
 @numba.njit(cache=True, nogil=True, inline="always")
-def _distance_row(G, i, xx, const, K, P, e):
-    """``e[k] = xx - 2 G[i, k] + const[k] - sum_p G[i, K + p*K + k]^2`` for all k, in G's dtype.
+def _distance_row(g, x, const, K, P, e):
+    """``e[k] = x - 2 g[k] + const[k] - sum_p g[K + p*K + k]^2`` for all k, in g's dtype.
 
-    The projections are laid out p-major (all clusters' p-th direction together), so every loop
-    runs over k with unit stride and vectorises without reassociating anything: the sums run in
-    the same order (p = 0, 1, ...) for every k, block size and thread.  In float32 the result
-    only short-lists (the GEMM entries already carry float32 rounding); exact float64 distances
-    decide (:func:`_exact_recheck_kernel`, :func:`_exact_among_kernel`).
+    ``g (K + K*P,)`` is one row of the GEMM block, ``x`` that row's squared norm.  The projections
+    are laid out p-major (all clusters' p-th direction together), so every loop runs over k with
+    unit stride and vectorises without reassociating anything: the sums run in the same order
+    (p = 0, 1, ...) for every k, block size and thread.  Each p's K entries are taken as a 1-D
+    contiguous slice, so the loops index from 0 with no offset arithmetic and no negative-index
+    wrap-around to check (about twice as fast as indexing the 2-D block; the same operations in
+    the same order, so the same bits).  In float32 the result only short-lists (the GEMM entries
+    already carry float32 rounding); exact float64 distances decide
+    (:func:`_exact_recheck_kernel`, :func:`_exact_among_kernel`).
     """
+    m = g[:K]
     for k in range(K):
-        e[k] = xx[i] - (G[i, k] + G[i, k]) + const[k]
+        e[k] = x - (m[k] + m[k]) + const[k]
     for p in range(P):
-        off = K + p * K
+        gp = g[K + p * K:K + (p + 1) * K]
         for k in range(K):
-            g = G[i, off + k]
-            e[k] -= g * g
+            v = gp[k]
+            e[k] -= v * v
 
 
 @numba.njit(cache=True, nogil=True)
@@ -65,7 +70,7 @@ def _argmin2_kernel(G, xx, const, K, P, exclude, l1, e1, l2, e2):
     b = G.shape[0]
     e = np.empty(K, G.dtype)
     for i in range(b):
-        _distance_row(G, i, xx, const, K, P, e)
+        _distance_row(G[i], xx[i], const, K, P, e)
         best, second = np.inf, np.inf
         kb, ks = 0, 0
         for k in range(K):
@@ -123,28 +128,36 @@ def _exact_recheck_kernel(X, means, bases, l1, l2, cur, e1, e2):
 def _topc_kernel(G, xx, const, K, P, cand, ends):
     """The ``c = cand.shape[1]`` nearest subspaces of each row of one GEMM block (ascending).
 
-    Distances as :func:`_distance_row`; a small insertion sort keeps the best c.  ``ends (b, 2)``
-    receives the first and the c-th distance of each row (GEMM precision).
+    Distances as :func:`_distance_row`; a small insertion sort keeps the best c: the c smallest
+    by (distance, cluster index), so equal distances keep the lower index first (that of a
+    stable argsort).  ``ends (b, 2)`` receives the first and the c-th distance of each row (GEMM
+    precision).  The list is built in local buffers with the entry threshold (the c-th distance
+    so far) held in a register, and copied out once per row.
     """
     b = G.shape[0]
     c = cand.shape[1]
     best = np.empty(c)
+    idx = np.empty(c, np.int32)
     e = np.empty(K, G.dtype)
     for i in range(b):
-        _distance_row(G, i, xx, const, K, P, e)
+        _distance_row(G[i], xx[i], const, K, P, e)
         for t in range(c):
             best[t] = np.inf
-            cand[i, t] = -1
+            idx[t] = -1
+        worst = np.inf
         for k in range(K):
-            acc = e[k]
-            if acc < best[c - 1]:
+            acc = np.float64(e[k])
+            if acc < worst:
                 t = c - 1
                 while t > 0 and best[t - 1] > acc:
                     best[t] = best[t - 1]
-                    cand[i, t] = cand[i, t - 1]
+                    idx[t] = idx[t - 1]
                     t -= 1
                 best[t] = acc
-                cand[i, t] = k
+                idx[t] = k
+                worst = best[c - 1]
+        for t in range(c):
+            cand[i, t] = idx[t]
         ends[i, 0], ends[i, 1] = best[0], best[c - 1]
 
 

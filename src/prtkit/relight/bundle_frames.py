@@ -22,7 +22,18 @@ def exit_radiance(bundle, light, view_dirs=None, *, use_compressed: bool | None 
     """Outgoing radiance per row, albedo included, ``(R, 3)`` float64 (see :meth:`prtkit.Bundle.exit_radiance`).
 
     Bundles of scenes with emitters add their constant light (:func:`emission_exit_radiance`; the
-    SH routes get it from :meth:`prtkit.relight.Relighter.frame`)."""
+    SH routes get it from :meth:`prtkit.relight.Relighter.frame`).
+
+    The common call - an SH bundle, no sun - goes straight to the cached Relighter's ``frame``:
+    it validates ``light`` with the same validator (:func:`prtkit.basis.sh.light_coeffs`) as
+    :meth:`prtkit.Bundle.lighting`, so the lighting is checked once, not twice, and the values
+    are the frame's own bytes."""
+    kind = bundle.kind
+    if sun is None and bundle.lighting_basis.is_sh and (kind == "diffuse"
+                                                        or (kind == "glossy" and view_dirs is not None)):
+        r = cached_relighter(bundle, use_compressed, brdf)
+        # a diffuse bundle ignores view_dirs (as the general route below does)
+        return r.frame(light, view_dirs=view_dirs) if kind == "glossy" else r.frame(light)
     out = _lit_exit_radiance(bundle, light, view_dirs, use_compressed=use_compressed, light_terms=light_terms,
                              sun=sun, sun_samples=sun_samples, **brdf)
     em = None if bundle.lighting_basis.is_sh else emission_exit_radiance(bundle)
@@ -59,23 +70,39 @@ def cached_relighter(bundle, use_compressed, brdf: dict):
     """The :class:`~prtkit.relight.Relighter` kept on ``bundle`` for this route and BRDF.
 
     One route at a time (a Relighter holds a copy of the rows); rebuilt when an array of the
-    bundle is replaced, the route or the BRDF changes.
+    bundle is replaced, the route or the BRDF changes, or ``meta`` / ``meta['compression']`` is
+    replaced.
+
+    A hit costs a tuple of ids and one dict look-up: the key holds ``use_compressed`` as passed
+    (None: the bundle's own route), so the storage - whose key :meth:`prtkit.Bundle.is_compressed`
+    would rebuild from every array and the compression record - is only consulted on a miss.
+    What decides that route (the arrays, the ``meta['compression']`` record) is in the key.
     """
     from .relighter import Relighter
 
-    if use_compressed is None:
-        use_compressed = bundle.is_compressed
-    names = ("transfer", "albedo", "normals", "positions", "sample_normals", "sample_positions",
-             "cpca_cluster", "cpca_weights", "cpca_mean", "cpca_basis",
-             "exit_cluster", "exit_weights", "exit_mean", "exit_basis", "roughness", "metallic")
-    key = (bool(use_compressed), tuple(sorted((k, repr(v)) for k, v in brdf.items())),
-           tuple(id(bundle.arrays.get(n)) for n in names), repr(bundle.meta.get("brdf")))
+    arrays, meta = bundle.arrays, bundle.meta
+    key = (use_compressed if use_compressed is None else bool(use_compressed),
+           tuple(sorted((k, repr(v)) for k, v in brdf.items())) if brdf else (),
+           tuple(map(id, map(arrays.get, _RELIGHTER_ARRAYS))), id(arrays), id(meta),
+           id(meta.get("compression")), repr(meta.get("brdf")))
     cache = bundle.__dict__.setdefault("_relighter_cache", {})
     r = cache.get(key)
     if r is None:
-        cache.clear()
-        r = cache[key] = Relighter(bundle, use_compressed=bool(use_compressed), **brdf)
+        # the same Relighter serves ``None`` and the route it resolves to (both keys kept)
+        route = bundle.is_compressed if use_compressed is None else bool(use_compressed)
+        canon = (route,) + key[1:]
+        r = cache.get(canon)
+        if r is None:
+            cache.clear()
+            r = cache[canon] = Relighter(bundle, use_compressed=route, **brdf)
+        cache[key] = r
     return r
+
+
+#: The arrays a :class:`~prtkit.relight.Relighter` reads; replacing one rebuilds the cached one.
+_RELIGHTER_ARRAYS = ("transfer", "albedo", "normals", "positions", "sample_normals", "sample_positions",
+                     "cpca_cluster", "cpca_weights", "cpca_mean", "cpca_basis",
+                     "exit_cluster", "exit_weights", "exit_mean", "exit_basis", "roughness", "metallic")
 
 
 def _with_sun(bundle, light, sun, samples: int, use_compressed, light_terms) -> np.ndarray:

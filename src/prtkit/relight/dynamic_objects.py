@@ -50,6 +50,7 @@ from __future__ import annotations
 import math
 import os
 from dataclasses import dataclass, field
+from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
@@ -286,21 +287,61 @@ def light_object(obj: DynamicObject, placement: Placement, lighting, method: str
         return _through_transfer(obj, placement, L)
     # the per-vertex methods: one compiled pass over the vertices (``sample_dot``) samples the
     # grid's 8 corners and dots them with each vertex's own vector, never forming (V, m2, 3)
-    return lighting.sample_dot(placement.points(obj.positions), _vertex_vectors(obj, placement, lighting, method))
+    return lighting.sample_dot(*vertex_inputs(obj, placement, lighting, method))
 
 
-def _vertex_vectors(obj: DynamicObject, placement: Placement, lighting, method: str) -> np.ndarray:
-    """What each vertex dots with its incident SH ``L(p_v)`` (world frame), ``(V, C, k2)`` float64.
+@lru_cache(maxsize=None)
+def _cosine_factors(order: int) -> np.ndarray:
+    """``(order**2,)`` float64, read-only: the clamped cosine's Funk-Hecke factor over pi for each
+    coefficient (``y(n) . (factors * L) = E(n) / pi``)."""
+    f = sh.convolve(np.ones(order * order), sh.clamped_cosine_zh(order), axis=0) / math.pi
+    f.flags.writeable = False
+    return f
+
+
+def vertex_inputs(obj: DynamicObject, placement: Placement, lighting, method: str) -> tuple[np.ndarray, np.ndarray]:
+    """What the per-vertex methods hand ``lighting.sample_dot``: the world positions ``(V, 3)``
+    and each vertex's vector ``(V, C, k2)``, both float64 (:func:`vertex_inputs_reference` says
+    what they are).  Compiled (:mod:`prtkit.relight.dynamic_object_kernels`: positions and, for
+    ``"vertex"``, the basis at the world normals in one pass, each vertex alone); the same values
+    as the numpy reference to round-off (tested).  ``"vertex_transfer"`` keeps its one BLAS
+    product ``T D`` (already a single pass over the transfer)."""
+    from . import dynamic_object_kernels as _k
+
+    p = np.ascontiguousarray(obj.positions, dtype=np.float64)
+    R, t = placement.rotation, placement.position
+    points = np.empty((len(p), 3))
+    if method != "vertex":
+        _k.world_points(p, R, t, points)
+        return points, _transfer_vectors(obj, placement, lighting.order_out)
+    m = lighting.order_out
+    vectors = np.empty((len(p), 1, m * m))
+    tables = tuple(np.ascontiguousarray(a, np.float64) for a in sh.recurrence_tables(m))
+    _k.vertex_inputs(p, np.ascontiguousarray(obj.normals, dtype=np.float64), R, t, m, _cosine_factors(m), tables,
+                     points, vectors)
+    return points, vectors
+
+
+def vertex_inputs_reference(obj: DynamicObject, placement: Placement, lighting, method: str):
+    """:func:`vertex_inputs` in numpy (the tested reference): ``placement.points(positions)``
+    ``(V, 3)`` and what each vertex dots with its incident SH ``L(p_v)`` (world frame),
+    ``(V, C, k2)`` float64.
 
     ``"vertex"``: ``y(n_v) * A / pi`` (C = 1), the basis at the world normal times the clamped
     cosine's Funk-Hecke factors per coefficient, so that ``vector . L = E(p_v, n_v) / pi``.
     ``"vertex_transfer"``: ``T_v D(R^T)`` (C as the transfer), the rotation folded into the
     self-transfer as in :func:`_through_transfer`."""
+    points = placement.points(obj.positions)
     m = lighting.order_out
     if method == "vertex":
-        factors = sh.convolve(np.ones(m * m), sh.clamped_cosine_zh(m), axis=0) / math.pi     # (m2,)
         y = sh.basis_unchecked(m, placement.directions(obj.normals))                         # (V, m2)
-        return (y * factors)[:, None, :]
+        return points, (y * _cosine_factors(m))[:, None, :]
+    return points, _transfer_vectors(obj, placement, m)
+
+
+def _transfer_vectors(obj: DynamicObject, placement: Placement, m: int) -> np.ndarray:
+    """``T_v D(R^T)`` per vertex, ``(V, C, k2)`` float64, ``k = min(m, object order)``: the
+    rotation folded into the self-transfer (one ``(V C, k2) x (k2, k2)`` product)."""
     k = min(m, obj.order)
     T = obj.truncated_transfer(k * k)                                                        # (V, C, k2)
     V, C, k2 = T.shape

@@ -28,9 +28,10 @@ export's encodings); an snorm weight's per-(cluster, component) decode factor mu
 cluster table once per frame, so the per-vertex loop only converts an integer.  A vertex-order
 pass vectorised *across* rows (a uint8 cluster id per row, its table record gathered) measured
 2-3 x slower than this cluster-ordered pass at 1M rows; vectorised *within* each row instead
-(:mod:`prtkit.relight.row_order`, P = 8) it is faster from :data:`ROW_LAYOUT_MIN_VERTICES` rows,
-where the cluster order's scatter leaves the cache: :class:`StreamingWeights` ``layout="rows"``
-keeps the weights in row order for it (the Relighter's choice there).  Frames write into a caller's float32 or float64
+(:mod:`prtkit.relight.row_order`, P = 8) it is faster at every size measured (the bunny's 35K
+rows to 1M, where the cluster order's scatter also leaves the cache): :class:`StreamingWeights`
+``layout="rows"`` keeps the weights in row order for it, the Relighter's choice for P = 8 from
+:data:`ROW_LAYOUT_MIN_VERTICES` rows (other P: cluster order).  Frames write into a caller's float32 or float64
 ``out`` when given (:func:`check_out`).  An albedo constant over each cluster multiplies the
 table instead of being streamed per vertex (any encoding).
 
@@ -47,7 +48,7 @@ from numba import njit
 
 from ..parallel import helper_pool as _thread_pool
 from .kernel_rows import split_rows, store_glossy  # noqa: F401  (shared with exit_transfer, glossy_rgb)
-from .row_order import diffuse_rows8, row_table
+from .row_order import aligned_table, diffuse_rows8, fill_row_table
 
 # ---------------------------------------------------------------------------- cluster tables
 
@@ -123,13 +124,16 @@ def glossy_table_numba(A32: np.ndarray, l: np.ndarray) -> np.ndarray:
 #: dots), so the second thread pays from far fewer vertices.
 GLOSSY_PARALLEL_MIN_VERTICES = 16_384
 #: Rows from which a P = 8 diffuse CPCA Relighter holds its weights in row order (the row-order
-#: frame, :mod:`prtkit.relight.row_order`) instead of cluster order.  Measured at 992,608 rows
-#: (K = 256, albedo per row, interleaved best of 7 in one process, two threads, shared machine at
-#: load 1.4-1.9), cluster order -> row order: float32 weights 10.3 -> 8.7 ms (float64 out),
-#: 9.5 -> 8.0 ms (float32 out); float16 13.1 -> 8.9 and 12.6 -> 9.5 ms; snorm16 11.9 -> 9.2 and
-#: 9.8 -> 8.7 ms; snorm8 10.5 -> 8.3 and 9.8 -> 8.2 ms.  Below this row count the cluster order's
-#: scatter stays in cache and it is kept (not measured in between).
-ROW_LAYOUT_MIN_VERTICES = 200_000
+#: frame, :mod:`prtkit.relight.row_order`) instead of cluster order: every P = 8 bundle.  First
+#: measured at 992,608 rows (K = 256, albedo per row, two threads, load 1.4-1.9), cluster order ->
+#: row order: float32 weights 10.3 -> 8.7 ms (float64 out), float16 13.1 -> 8.9, snorm16 11.9 ->
+#: 9.2, snorm8 10.5 -> 8.3 ms; the threshold was then 200,000 rows.  Since the row kernel takes
+#: rows in pairs in 2-lane vectors and the table is written straight into its records, it is
+#: faster at the bunny's 34,900 rows too (one thread, CPU time, interleaved best of 9, shared
+#: machine at load 13-17), cluster order -> row order: grey float32 weights 0.45 -> 0.33 ms
+#: (float64 out), 0.47 -> 0.35 ms (float32 out); RGB 0.48 -> 0.37 and 0.50 -> 0.38 ms; float16
+#: weights (before the table change) grey 0.85 -> 0.39, RGB 0.77 -> 0.45 ms.
+ROW_LAYOUT_MIN_VERTICES = 0
 #: Vertex count from which a diffuse CPCA frame is split over two threads (each runs a nogil
 #: compiled kernel on half of the vertices).  Below it the thread hand-off costs more than it
 #: saves; measured on the 2-core benchmark machine (benchmarks/bench_relight.py, "threads").
@@ -561,6 +565,8 @@ def diffuse_frame(A32, l, stream: StreamingWeights, albedo=None, *, threads: int
     :func:`diffuse_table` + :func:`diffuse_cpca` (numpy) on the same stored values up to
     summation order.  snorm weights: the decode factors multiply the table (``Ec[k, c, j+1] s_kj / Q``).
     """
+    if stream.layout == "rows":
+        return _row_order_frame(A32, l, stream, albedo, threads, out, rows)
     Ec = cluster_table(A32, l, rows)
     if stream.decode is not None:
         Ec[:, :, 1:] *= stream.decode[:, None, :]
@@ -575,18 +581,6 @@ def diffuse_frame(A32, l, stream: StreamingWeights, albedo=None, *, threads: int
         if alb_k is not None:
             Ec *= alb_k[:, :, None]
             albedo = None
-    if stream.layout == "rows":
-        tab = row_table(Ec)
-        # the row kernel addresses albedo and out as C-contiguous (V, 3) float32 / float64 rows
-        alb = _ONE_ALBEDO if albedo is None else np.asarray(albedo)
-        if albedo is not None and (alb.shape != (V, 3) or alb.dtype not in (np.float32, np.float64)):
-            alb = np.broadcast_to(alb, (V, 3)).astype(np.float64)
-        alb = np.ascontiguousarray(alb)
-        dst = out if out.flags.c_contiguous and out.dtype in (np.float32, np.float64) else np.empty((V, 3))
-        split_rows(diffuse_rows8, V, threads, stream.ids, stream.weights, tab, alb, albedo is not None, dst)
-        if dst is not out:
-            out[...] = dst
-        return out
     albT = stream.sorted_albedo(albedo) if albedo is not None else _ONE_ALBEDO_T
     kern = _diffuse_clusters_f16 if stream.dtype == "float16" else _diffuse_clusters_f32
     Ks = stream.starts.shape[0] - 1
@@ -598,6 +592,41 @@ def diffuse_frame(A32, l, stream: StreamingWeights, albedo=None, *, threads: int
         fut = _thread_pool().submit(kern, *args, h, Ks)
         kern(*args, 0, h)
         fut.result()
+    return out
+
+
+_NO_FACTORS = np.zeros((0, 0))
+
+
+def _row_order_frame(A32, l, stream: StreamingWeights, albedo, threads: int, out, rows) -> np.ndarray:
+    """:func:`diffuse_frame` for layout "rows": the table written straight into the row-order
+    records (:func:`prtkit.relight.row_order.fill_row_table`: relit cluster vectors, times the
+    snorm decode factors, times a per-cluster albedo), then one pass over the rows."""
+    K, J = A32.shape[1], A32.shape[2]
+    if rows is not None:
+        E = np.empty((K * J, 3))
+        diffuse_raw_cm_frame(rows, l, out=E)                  # E[k J + j, c], the cluster vectors relit
+    else:
+        E = np.ascontiguousarray(cluster_table(A32, l).transpose(0, 2, 1)).reshape(K * J, 3)
+    V = stream.ids.shape[0]
+    if out is None:
+        out = np.empty((V, 3))
+    # an albedo constant over each cluster multiplies the table (as in the cluster order)
+    alb_k = stream.cluster_albedo(albedo) if albedo is not None else None
+    if alb_k is not None:
+        albedo = None
+    tab = aligned_table(K)
+    fill_row_table(E, J, _NO_FACTORS if stream.decode is None else stream.decode,
+                   _NO_FACTORS if alb_k is None else alb_k, tab)
+    # the row kernel addresses albedo and out as C-contiguous (V, 3) float32 / float64 rows
+    alb = _ONE_ALBEDO if albedo is None else np.asarray(albedo)
+    if albedo is not None and (alb.shape != (V, 3) or alb.dtype not in (np.float32, np.float64)):
+        alb = np.broadcast_to(alb, (V, 3)).astype(np.float64)
+    alb = np.ascontiguousarray(alb)
+    dst = out if out.flags.c_contiguous and out.dtype in (np.float32, np.float64) else np.empty((V, 3))
+    split_rows(diffuse_rows8, V, threads, stream.ids, stream.weights, tab, alb, albedo is not None, dst)
+    if dst is not out:
+        out[...] = dst
     return out
 
 

@@ -31,7 +31,10 @@ approximate (docs/objects.md gives the measured error).  For constant L above th
 (:mod:`prtkit.relight.object_shadow_kernels`: one pass, parallel over receivers, each receiver
 computed alone, so the bytes do not depend on the thread count); the vectorised numpy versions,
 :func:`cap_blocked_irradiance_reference` and :func:`shadow_factor_reference`, are the tested
-reference (equal to 1e-12 relative).
+reference (equal to 1e-12 relative).  At order 3 a cap wholly above the horizon (the usual case:
+a ball over a floor) is integrated in closed form instead of at its exact nodes, from the cap's
+moments up to the third (``_cap_moments3`` in the kernels; the same value to round-off, tested
+against the nodes), under half the work per receiver (measured).
 
 **Several spheres** multiply their factors, ``prod_j (1 - B_j / E)``: exact when one sphere
 dominates, too dark where two caps overlap (the overlap is blocked twice) and slightly too light

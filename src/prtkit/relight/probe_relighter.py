@@ -31,23 +31,42 @@ from .relighter import FRAME_ENGINES, Relighter
 __all__ = ["ProbeRelighter", "probe_incident_radiance"]
 
 
-@njit(cache=True, nogil=True, boundscheck=False, fastmath={"contract", "reassoc"})
+@njit(cache=True, nogil=True, boundscheck=False, fastmath={"contract"})
 def _combine(cluster, weights, table, out):
     """``out[p] = table[k, 0] + sum_j weights[p, j] table[k, j + 1]``, ``k = cluster[p]``.
 
     cluster (P,) int32; weights (P, J) float32; table (K, J + 1, E) float64; out (P, E) float64,
     E = m2 * 3 (the probe's incident SH, coefficient-major, channel fastest).
+
+    The sum over j runs in order, one fused multiply-add per term, into a scratch row; four terms
+    go through each coefficient per pass over the row (a quarter of the scratch loads and
+    stores, and the same chain of roundings as one term per pass, hence the same bytes).  One
+    thread: at 10k probes the loop takes under a millisecond, and a parallel version (blocks of
+    probes, same bytes) measured slower in the median on the shared two-core benchmark machine,
+    where the second thread often waits to be scheduled.
     """
     P, J = weights.shape
     E = table.shape[2]
+    J4 = J - J % 4
+    acc = np.empty(E)
     for p in range(P):
         k = cluster[p]
         for e in range(E):
-            out[p, e] = table[k, 0, e]
-        for j in range(J):
+            acc[e] = table[k, 0, e]
+        for j in range(0, J4, 4):
+            w0, w1 = np.float64(weights[p, j]), np.float64(weights[p, j + 1])
+            w2, w3 = np.float64(weights[p, j + 2]), np.float64(weights[p, j + 3])
+            for e in range(E):
+                a = acc[e] + w0 * table[k, j + 1, e]
+                a = a + w1 * table[k, j + 2, e]
+                a = a + w2 * table[k, j + 3, e]
+                acc[e] = a + w3 * table[k, j + 4, e]
+        for j in range(J4, J):
             w = np.float64(weights[p, j])
             for e in range(E):
-                out[p, e] += w * table[k, j + 1, e]
+                acc[e] += w * table[k, j + 1, e]
+        for e in range(E):
+            out[p, e] = acc[e]
 
 
 def _per_channel(A: np.ndarray, C: int) -> list[np.ndarray]:
@@ -61,7 +80,9 @@ def _apply(mats: list[np.ndarray], l: np.ndarray, m2: int) -> np.ndarray:
     out = np.empty((3, mats[0].shape[0]), np.float32)
     for c in range(3):
         np.dot(mats[min(c, len(mats) - 1)], l32[:, c], out=out[c])
-    return out.T.reshape(-1, m2, 3).astype(np.float64)
+    res = np.empty((mats[0].shape[0], 3))
+    res[...] = out.T                                     # channel last, widened to float64 in one pass
+    return res.reshape(-1, m2, 3)
 
 
 class ProbeRelighter(Relighter):

@@ -129,20 +129,21 @@ SAMPLE_BLOCK = 2048
 
 
 @njit(cache=True, nogil=True, boundscheck=False, fastmath={"contract"}, parallel=True)
-def _trilinear(x, lo, sp, n, valid, coeffs, pos, depth, res, out, lost):
+def _trilinear(x, lo, sp, n, valid, coeffs, pos, depth, res, out):
     """Trilinear sampling over valid probes (the module docstring's rule), compiled.
 
     x (N, 3) float64 points; lo (3,), sp (3,) float64 the lattice's first point and spacing (0 on
     an axis of one probe); n (3,) int64 its shape; valid (P,) uint8; coeffs (P, E) float64 the
     probes' values; pos (P, 3) float64 where the probes are and depth (P, res^2, 2) float64 their
     depth moments, used when res > 0 (each corner's weight times its Chebyshev visibility of the
-    point).  Writes out (N, E) float64 = sum_k w_k coeffs[r_k] / sum_k w_k over the valid corners;
-    sets lost[i] (out[i] untouched) where every corner with a weight is invalid.  Blocks of
-    :data:`SAMPLE_BLOCK` points run in parallel; each point's arithmetic is the same on any thread.
+    point).  Writes out (N, E) float64 = sum_k w_k coeffs[r_k] / sum_k w_k over the valid corners,
+    or where every corner with a weight is invalid the nearest valid probe's row
+    (:func:`_nearest_valid_row`).  Blocks of :data:`SAMPLE_BLOCK` points run in parallel; each
+    point's arithmetic is the same on any thread.
     """
     N = x.shape[0]
     for b in prange((N + SAMPLE_BLOCK - 1) // SAMPLE_BLOCK):
-        _trilinear_block(x, lo, sp, n, valid, coeffs, pos, depth, res, out, lost,
+        _trilinear_block(x, lo, sp, n, valid, coeffs, pos, depth, res, out,
                          b * SAMPLE_BLOCK, min(N, (b + 1) * SAMPLE_BLOCK))
 
 
@@ -171,49 +172,158 @@ def _corner_weights(x, p, lo, sp, n, valid, pos, depth, res, i0, t, rows, w):
     return W
 
 
+@njit(cache=True, nogil=True, boundscheck=False, fastmath={"contract"}, inline="always")
+def _plain_corner_weights(x, p, lo, sp, n, valid, i0, t, rows, w):
+    """:func:`_corner_weights` without visibility (res = 0), in fewer operations and the same
+    bytes: the corners' rows are the cell's base row plus fixed strides (0 on an axis of one
+    probe, where ``min(i + 1, n - 1) = i``), each weight the same product ``(w_x w_y) w_z`` of
+    the per-axis factors, and no visibility branch in the corner loop."""
+    for a in range(3):
+        g = (x[p, a] - lo[a]) / sp[a] if sp[a] > 0 else 0.0
+        g = min(max(g, 0.0), n[a] - 1.0)
+        i = min(np.int64(np.floor(g)), max(n[a] - 2, 0))
+        i0[a] = i
+        t[a] = g - i
+    s0 = n[1] * n[2] if n[0] > 1 else 0
+    s1 = n[2] if n[1] > 1 else 0
+    s2 = 1 if n[2] > 1 else 0
+    base = (i0[0] * n[1] + i0[1]) * n[2] + i0[2]
+    W = 0.0
+    for k in range(8):
+        c0, c1, c2 = (k >> 2) & 1, (k >> 1) & 1, k & 1
+        r = base + c0 * s0 + c1 * s1 + c2 * s2
+        wk = (t[0] if c0 else 1.0 - t[0]) * (t[1] if c1 else 1.0 - t[1]) * (t[2] if c2 else 1.0 - t[2])
+        rows[k] = r
+        w[k] = wk if valid[r] else 0.0
+        W += w[k]
+    return W
+
+
+@njit(cache=True, nogil=True, boundscheck=False)
+def _nearest_valid_row(g, lo, sp, n, valid):
+    """Row of the valid lattice probe nearest the grid coordinates ``g (3,)`` (clamped to the
+    lattice), by Euclidean distance in world units, lowest row on a tie: the module docstring's
+    fallback, compiled (:meth:`ProbeLighting._nearest_valid` is its reference).
+
+    The search visits growing shells of lattice cubes around g's cell and stops once the nearest
+    valid probe found is closer than any lattice point outside the cube can be (the gap to the
+    cube's faces, in world units), so it reads only the probes near the point.  No fastmath: the
+    world positions ``lo + g * spacing`` and ``lo + i * spacing`` and the squared distances are
+    rounded as numpy and the k-d tree round them, so both pick the same probe.
+    """
+    q = np.empty(3)
+    c = np.empty(3, np.int64)
+    for a in range(3):
+        q[a] = lo[a] + g[a] * sp[a]
+        c[a] = min(np.int64(math.floor(g[a])), n[a] - 1)
+    best, best_row = np.inf, np.int64(-1)
+    blo = np.empty(3, np.int64)
+    bhi = np.empty(3, np.int64)
+    plo = np.empty(3, np.int64)
+    phi = np.empty(3, np.int64)
+    r = 0
+    while True:
+        for a in range(3):                 # the cube of radius r around the cell, and the previous one
+            blo[a], bhi[a] = max(c[a] - r, 0), min(c[a] + 1 + r, n[a] - 1)
+            plo[a], phi[a] = max(c[a] - r + 1, 0), min(c[a] + r, n[a] - 1)
+        for i in range(blo[0], bhi[0] + 1):
+            for j in range(blo[1], bhi[1] + 1):
+                inner = r > 0 and plo[0] <= i <= phi[0] and plo[1] <= j <= phi[1]
+                k = blo[2]
+                while k <= bhi[2]:
+                    if inner and k == plo[2]:
+                        k = phi[2] + 1     # that segment was visited with the previous cube
+                        continue
+                    row = (i * n[1] + j) * n[2] + k
+                    if valid[row]:
+                        d0 = q[0] - (lo[0] + i * sp[0])
+                        d1 = q[1] - (lo[1] + j * sp[1])
+                        d2 = q[2] - (lo[2] + k * sp[2])
+                        d = d0 * d0 + d1 * d1 + d2 * d2
+                        if d < best or (d == best and row < best_row):
+                            best, best_row = d, row
+                    k += 1
+        # any lattice point outside the cube is at least this far (world units)
+        gap = np.inf
+        for a in range(3):
+            if blo[a] > 0:
+                gap = min(gap, (g[a] - (blo[a] - 1)) * sp[a])
+            if bhi[a] < n[a] - 1:
+                gap = min(gap, ((bhi[a] + 1) - g[a]) * sp[a])
+        if gap == np.inf or (best_row >= 0 and best < gap * gap * (1.0 - 1e-9)):
+            return best_row
+        r += 1
+
+
 @njit(cache=True, nogil=True, boundscheck=False, fastmath={"contract"})
-def _trilinear_block(x, lo, sp, n, valid, coeffs, pos, depth, res, out, lost, start, stop):
+def _trilinear_block(x, lo, sp, n, valid, coeffs, pos, depth, res, out, start, stop):
     """:func:`_trilinear` for the points ``start:stop``."""
     E = coeffs.shape[1]
     i0 = np.empty(3, np.int64)
     t = np.empty(3)
+    g = np.empty(3)
     rows = np.empty(8, np.int64)
     w = np.empty(8)
+    acc = np.empty(E)
     for p in range(start, stop):
-        W = _corner_weights(x, p, lo, sp, n, valid, pos, depth, res, i0, t, rows, w)
-        if W <= 0.0:
-            lost[p] = True
+        if res > 0:
+            W = _corner_weights(x, p, lo, sp, n, valid, pos, depth, res, i0, t, rows, w)
+        else:
+            W = _plain_corner_weights(x, p, lo, sp, n, valid, i0, t, rows, w)
+        if W <= 0.0:                       # every corner with a weight is invalid: the nearest valid probe
+            for a in range(3):
+                g[a] = i0[a] + t[a]        # the clamped grid coordinate again, exactly (t = g - i0 is exact)
+            r = _nearest_valid_row(g, lo, sp, n, valid)
+            for e in range(E):
+                out[p, e] = coeffs[r, e]
             continue
         for e in range(E):
-            out[p, e] = 0.0
+            acc[e] = 0.0
         for k in range(8):
             if w[k] != 0.0:
                 c = w[k] / W               # normalised first: one valid corner gives exactly its value
                 r = rows[k]
                 for e in range(E):
-                    out[p, e] += c * coeffs[r, e]
+                    acc[e] += c * coeffs[r, e]
+        for e in range(E):
+            out[p, e] = acc[e]
 
 
 @njit(cache=True, nogil=True, boundscheck=False, fastmath={"contract"}, parallel=True)
-def _trilinear_dot(x, lo, sp, n, valid, coeffs, pos, depth, res, vec, out, lost):
+def _trilinear_dot(x, lo, sp, n, valid, coeffs, pos, depth, res, vec, out):
     """``out[p, c] = sum_i vec[p, min(c, C-1), i] * L(x_p)[i, c]`` without forming L(x_p), compiled.
 
     The weights of :func:`_trilinear` (same arguments), ``coeffs (P, m2, 3)`` float64 the probes'
     SH, ``vec (N, C, k2)`` float64 with C = 1 or 3 and k2 <= m2 (a cosine-convolved basis at a
-    normal, a vertex's transfer row); writes ``out (N, 3)`` float64, sets lost[p] as
-    :func:`_trilinear` does.  Blocks of :data:`SAMPLE_BLOCK` points in parallel, each point alone.
+    normal, a vertex's transfer row); writes ``out (N, 3)`` float64 (the nearest valid probe's
+    product where every corner with a weight is invalid, as :func:`_trilinear`).  Blocks of
+    :data:`SAMPLE_BLOCK` points in parallel, each point alone.
     """
     N = x.shape[0]
     for b in prange((N + SAMPLE_BLOCK - 1) // SAMPLE_BLOCK):
         i0 = np.empty(3, np.int64)
         t = np.empty(3)
+        g = np.empty(3)
         rows = np.empty(8, np.int64)
         w = np.empty(8)
         C1 = vec.shape[1] - 1
         for p in range(b * SAMPLE_BLOCK, min(N, (b + 1) * SAMPLE_BLOCK)):
-            W = _corner_weights(x, p, lo, sp, n, valid, pos, depth, res, i0, t, rows, w)
-            if W <= 0.0:
-                lost[p] = True
+            if res > 0:
+                W = _corner_weights(x, p, lo, sp, n, valid, pos, depth, res, i0, t, rows, w)
+            else:
+                W = _plain_corner_weights(x, p, lo, sp, n, valid, i0, t, rows, w)
+            if W <= 0.0:                   # the nearest valid probe alone
+                for a in range(3):
+                    g[a] = i0[a] + t[a]
+                r = _nearest_valid_row(g, lo, sp, n, valid)
+                s0 = s1 = s2 = 0.0
+                for i in range(vec.shape[2]):
+                    s0 += vec[p, 0, i] * coeffs[r, i, 0]
+                    s1 += vec[p, min(1, C1), i] * coeffs[r, i, 1]
+                    s2 += vec[p, C1, i] * coeffs[r, i, 2]
+                out[p, 0] = s0
+                out[p, 1] = s1
+                out[p, 2] = s2
                 continue
             o0 = o1 = o2 = 0.0
             for k in range(8):
@@ -333,14 +443,30 @@ class ProbeLighting:
         return np.asarray(self.grid.lo) + g * self.grid.spacing
 
     def _nearest_valid(self, x: np.ndarray) -> np.ndarray:
-        """(N, 1) int64 row of the valid lattice probe nearest each ``x (N, 3)``."""
+        """(N, 1) int64 row of the valid lattice probe nearest each ``x (N, 3)`` (world units),
+        the lowest row on a tie: the numpy reference of :func:`_nearest_valid_row`.
+
+        A k-d tree gives the 8 nearest; their squared distances, recomputed here in the kernel's
+        order, decide the tie.  Where all 8 tie (the tie may go on beyond them) every valid probe
+        is compared."""
         from scipy.spatial import cKDTree
 
         if self._tree is None:
             rows = np.flatnonzero(self.valid)
             self._tree = (cKDTree(self.grid.points[rows]), rows)
         tree, rows = self._tree
-        return rows[tree.query(x, k=1)[1]][:, None].astype(np.int64)
+        pts = self.grid.points[rows]
+        k = min(8, rows.size)
+        cand = tree.query(x, k=k)[1].reshape(len(x), k)                       # (N, k) into rows
+        d = x[:, None, :] - pts[cand]
+        d2 = (d[..., 0] * d[..., 0] + d[..., 1] * d[..., 1]) + d[..., 2] * d[..., 2]
+        best = d2.min(axis=1, keepdims=True)
+        out = np.where(d2 == best, rows[cand], np.iinfo(np.int64).max).min(axis=1)
+        for i in np.flatnonzero(d2.max(axis=1) == best[:, 0]) if k < rows.size else ():
+            d = x[i] - pts
+            d2i = (d[:, 0] * d[:, 0] + d[:, 1] * d[:, 1]) + d[:, 2] * d[:, 2]
+            out[i] = rows[d2i == d2i.min()].min()
+        return out[:, None].astype(np.int64)
 
     def sample(self, points) -> np.ndarray:
         """Incident radiance SH at ``points (N, 3)`` (world units): ``(N, m2, 3)`` float64.
@@ -357,13 +483,9 @@ class ProbeLighting:
             flat = np.ascontiguousarray(flat)
         sp = self.grid.spacing
         out = np.empty((x.shape[0], m2 * 3))
-        lost = np.zeros(x.shape[0], dtype=np.bool_)
         _trilinear(np.ascontiguousarray(x), np.asarray(self.grid.lo, np.float64), sp,
                    np.asarray(self.grid.shape, np.int64), self._valid_u8, flat, self._pos, self._depth,
-                   self._depth_res, out, lost)
-        if lost.any():
-            idx, _ = self.weights(x[lost])
-            out[lost] = flat[idx[:, 0]]
+                   self._depth_res, out)
         return out.reshape(-1, m2, 3)
 
     def sample_dot(self, points, vectors) -> np.ndarray:
@@ -382,14 +504,9 @@ class ProbeLighting:
             raise InputError(f"vectors must be ({x.shape[0]}, 1 or 3, <= {m2}) for {x.shape[0]} points, got {v.shape}")
         coeffs = np.ascontiguousarray(self.coeffs, dtype=np.float64)
         out = np.empty((x.shape[0], 3))
-        lost = np.zeros(x.shape[0], dtype=np.bool_)
         _trilinear_dot(np.ascontiguousarray(x), np.asarray(self.grid.lo, np.float64), self.grid.spacing,
                        np.asarray(self.grid.shape, np.int64), self._valid_u8, coeffs, self._pos, self._depth,
-                       self._depth_res, v, out, lost)
-        if lost.any():
-            idx, _ = self.weights(x[lost])
-            vl = v[lost][:, np.minimum(np.arange(3), v.shape[1] - 1)]
-            out[lost] = np.einsum("pci,pic->pc", vl, coeffs[idx[:, 0], :v.shape[2]])
+                       self._depth_res, v, out)
         return out
 
     def irradiance(self, points, normals) -> np.ndarray:

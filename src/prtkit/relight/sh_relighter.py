@@ -23,7 +23,7 @@ from .lighting import light_coeffs, rotate_light
 from ..brdf.response import build_response, normalised_normals
 from ..brdf.lobes import cosine_lobe
 from .exit_transfer import exit_table_numba
-from .glossy_kernels import glossy_cpca_camera
+from .glossy_kernels import camera_views, glossy_cpca_camera
 from .view_collapse import collapse_cpca, collapse_raw
 from .relighter import FRAME_ENGINES, Relighter
 
@@ -132,11 +132,9 @@ class SHRelighter(Relighter):
                 self._exit_view = {"camera": c}    # camera on a vertex), nothing to rebuild here
                 self._view_key = key
                 return
-            d = c[None, :] - self._positions
-            ln = np.linalg.norm(d, axis=1, keepdims=True)
-            if np.any(ln < 1e-12):
+            v, least = camera_views(c, self._positions)     # numpy's d / |d|, bit for bit, one pass
+            if least < 1e-12:
                 raise InputError("camera_position coincides with a vertex; move the camera off the surface")
-            v = d / ln
         else:
             v = check_view_dirs(view_dirs, self.n_vertices)
             key = ("dirs", v.tobytes())
