@@ -83,6 +83,28 @@ def viewer(browser, ball):
     v.close()
 
 
+#: Images already drawn in this module, keyed by (bundle file, mode, light rotation, per-pixel): the
+#: rotation test's TURN pass is the per-texel CPCA case of the matching test, drawn once (the page
+#: and the CPU renderer are deterministic for the same state; every assertion still runs on them).
+_DRAWN: dict = {}
+
+
+def drawn(v: Viewer, ball, cam, l, R, mode: str, per_pixel: bool) -> np.ndarray:
+    """:func:`show`, drawn once per (bundle, mode, rotation, per-pixel) in this module."""
+    key = ("gpu", str(ball[1]), mode, np.asarray(R, np.float64).tobytes(), per_pixel)
+    if key not in _DRAWN:
+        _DRAWN[key] = show(v, cam, l, R, mode, per_pixel)
+    return _DRAWN[key]
+
+
+def rendered(r, ball, light, R, mode: str) -> np.ndarray:
+    """``r.render(light, mode=mode, tonemap="aces")`` once per (bundle, mode, rotation) in this module."""
+    key = ("cpu", str(ball[1]), mode, np.asarray(R, np.float64).tobytes())
+    if key not in _DRAWN:
+        _DRAWN[key] = r.render(light, mode=mode, tonemap="aces")
+    return _DRAWN[key]
+
+
 def show(v: Viewer, cam, l, R, mode: str, per_pixel: bool) -> np.ndarray:
     v.js("""([c, l, R, m, pp]) => { prtkit.setBackground(false); prtkit.setToneMap('aces'); prtkit.setExposure(0);
             prtkit.setCamera(c); prtkit.setLightCoeffs(l); prtkit.setLightRotation(R); prtkit.setMode(m);
@@ -142,8 +164,8 @@ def test_glossy_texels_match_cpu_renderer_per_texel_and_oracle_per_pixel(viewer,
     lr = rotation(b.order, TURN) @ l
     r = Renderer(b, cam, *SIZE)
     cpu_mode = "compressed" if mode == "cpca" else "raw"
-    cpu = r.render(lr, mode=cpu_mode, tonemap="aces")
-    gpu_texel = show(viewer, cam, l, TURN, mode, False)
+    cpu = rendered(r, ball, lr, TURN, cpu_mode)
+    gpu_texel = drawn(viewer, ball, cam, l, TURN, mode, False)
     mean, p99 = compare(gpu_texel, cpu, r.mask)
     assert mean < MEAN_TOL and p99 < P99_TOL, ("per texel", mode, mean, p99)
     gpu_pixel = show(viewer, cam, l, TURN, mode, True)
@@ -165,8 +187,8 @@ def test_light_rotation_changes_the_picture_and_still_matches(viewer, ball):
     r = Renderer(b, cam, *SIZE)
     imgs = []
     for R in (np.eye(3), TURN):
-        gpu = show(viewer, cam, l, R, "cpca", False)
-        cpu = r.render(rotation(b.order, R) @ l, mode="compressed", tonemap="aces")
+        gpu = drawn(viewer, ball, cam, l, R, "cpca", False)
+        cpu = rendered(r, ball, rotation(b.order, R) @ l, R, "compressed")
         mean, p99 = compare(gpu, cpu, r.mask)
         assert mean < MEAN_TOL and p99 < P99_TOL, (mean, p99)
         imgs.append(decode_srgb(gpu.astype(np.float64) / 255.0))
