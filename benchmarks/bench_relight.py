@@ -14,7 +14,9 @@ Side by side in one process (the machine is shared: every timing carries os.getl
   block-diagonal lighting and three strided GEMVs; float32 out, no albedo), the same product
   times the albedo into a float64 / float32 buffer (**the same output** as ``Relighter.frame``);
   ``Relighter`` raw; ``Relighter`` CPCA with each in-memory weight encoding (float32, float16,
-  snorm16, snorm8), float64 or ``out=`` float32 output, one and two threads; and the
+  snorm16, snorm8), float64 or ``out=`` float32 output, one and two threads (1M rows also the
+  opt-in float32-precision route, ``Relighter(precision="float32")`` writing float32 ``out=``:
+  ``cpca_{w}_f32p_t{t}``, against the same arrays' float32-output bound, its own goal); and the
   **streaming bound** of each route (CPCA and raw), measured in the same rounds with the same
   threads: a compiled pass (``prtkit.relight.kernels.stream_bound``) that reads once the very
   arrays the frame reads (``Relighter.streamed_arrays()``: P = 8, every bundle here, row order:
@@ -267,6 +269,11 @@ def diffuse_case(b: Bundle, ls, res_ratios: list, res_goals: list, label: str, *
             r = Relighter(b, use_compressed=True, weights=w, threads=t)
             fns[f"cpca_{w}_f64_t{t}"] = lambda i, r=r: r.frame(ls[i % n])
             fns[f"cpca_{w}_f32_t{t}"] = lambda i, r=r: r.frame(ls[i % n], out=prod["o32"])
+            if million_goals:
+                # the float32-precision route (opt-in): the same arrays and float32 output, the row
+                # pass in single precision; its bound is bound_{w}_f32 (the same bytes streamed)
+                rp = Relighter(b, use_compressed=True, weights=w, threads=t, precision="float32")
+                fns[f"cpca_{w}_f32p_t{t}"] = lambda i, r=rp: r.frame(ls[i % n], out=prod["o32"])
             for o, ob in bound_out.items():
                 # the frame's own arrays, read once, and its output buffer written once
                 arrays = r.streamed_arrays()
@@ -322,6 +329,15 @@ def diffuse_case(b: Bundle, ls, res_ratios: list, res_goals: list, label: str, *
             f"its streaming bound: one compiled pass reading its arrays ({nbytes[f'{w}_{o}']} B with the output) and "
             f"writing its output (t{t}, same rounds)", ms[f"bound_{w}_{o}_t{t}"],
             what="frame time over streaming bound (>= 1 but for noise)")
+    if million_goals:
+        w, t = min(((w, t) for w in encodings for t in (1, 2)), key=lambda wt: ms[f"cpca_{wt[0]}_f32p_t{wt[1]}"])
+        d["best_cpca"]["f32p"] = f"{w} t{t}"
+        R["cpca_f32p_vs_its_streaming_bound"] = ratio(
+            f"Relighter CPCA {w} t{t}, float32-precision route (precision='float32', f32 out)",
+            ms[f"cpca_{w}_f32p_t{t}"],
+            f"its streaming bound: one compiled pass reading its arrays ({nbytes[f'{w}_f32']} B with the output) and "
+            f"writing its float32 output (t{t}, same rounds)", ms[f"bound_{w}_f32_t{t}"],
+            what="frame time over streaming bound (>= 1 but for noise)")
     for o in ("f64", "f32"):
         t = min((1, 2), key=lambda t: ms[f"relighter_raw_{o}_t{t}"])
         R[f"relighter_raw_{o}_vs_its_streaming_bound"] = ratio(
@@ -358,6 +374,10 @@ def diffuse_case(b: Bundle, ls, res_ratios: list, res_goals: list, label: str, *
         res_goals.append(goal(f"{label}: CPCA frame <= 1.5x its own streaming bound",
                               R["cpca_f32_vs_its_streaming_bound"]["value"], "<=", 1.5,
                               figure=f"{label}.cpca_f32_vs_its_streaming_bound"))
+        res_goals.append(goal(f"{label}: CPCA frame, float32-precision route (Relighter(precision='float32'), "
+                              f"float32 out; opt-in, within 7 x 2^-24 of the sum of |terms|) <= 1.5x its own "
+                              f"streaming bound", R["cpca_f32p_vs_its_streaming_bound"]["value"], "<=", 1.5,
+                              figure=f"{label}.cpca_f32p_vs_its_streaming_bound"))
         res_goals.append(goal(f"{label}: CPCA >= 2.5x the best raw product writing the same (float64) output",
                               R["cpca_f64_vs_raw_same_output"]["value"], ">=", 2.5,
                               figure=f"{label}.cpca_f64_vs_raw_same_output"))

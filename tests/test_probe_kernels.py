@@ -10,9 +10,15 @@ references, byte for byte where the arithmetic is the same.
   involved, so the bytes are the probe's), on one and two threads alike.
 * The plain corner weights (no visibility) equal the general ones bit for bit, on grids with axes
   of one and two probes (where the corner strides collapse).
-* The CPCA combine (four terms per pass) equals one term per pass bit for bit (the same chain of
-  fused multiply-adds), for J = 1..9 (every remainder), and a plain float64 numpy evaluation to
-  rounding.
+* The sampler's lost points find their probe in per-cell candidate lists (``_lost_candidates``):
+  the brute-force nearest valid probe (lowest row on a tie) on sparse grids and grids with axes of
+  one probe, on one and two threads.
+* The sampler's accumulation (the 8 corners read side by side, a zero-weight corner reading a
+  weighted corner's row with weight 0) equals the running sum that skips zero weights bit for bit,
+  with and without the Chebyshev visibility weights.
+* The CPCA combine (eight, then four terms per pass) equals one term per pass bit for bit (the same
+  chain of fused multiply-adds), for J = 1..13 (every path and remainder), and a plain float64
+  numpy evaluation to rounding.
 """
 
 from __future__ import annotations
@@ -171,7 +177,7 @@ def _combine_one_term_per_pass(cluster, weights, table, out):
                 out[p, e] += w * table[k, j + 1, e]
 
 
-@pytest.mark.parametrize("J", range(1, 10))
+@pytest.mark.parametrize("J", range(1, 14))
 def test_cpca_combine_equals_one_term_per_pass_bit_for_bit_and_numpy_to_rounding(J):
     rng = np.random.default_rng(J)
     P, K, E = 3000, 7, 27
@@ -184,3 +190,109 @@ def test_cpca_combine_equals_one_term_per_pass_bit_for_bit_and_numpy_to_rounding
     assert got.tobytes() == ref.tobytes()
     plain = table[cluster, 0] + np.einsum("pj,pje->pe", weights.astype(np.float64), table[cluster, 1:])
     np.testing.assert_allclose(got, plain, rtol=0, atol=1e-13 * np.abs(plain).max() * J)
+
+
+@njit(cache=False, fastmath={"contract"})
+def _sample_skipping_zero_weights(x, lo, sp, n, valid, coeffs, pos, depth, res, out):
+    """The sampler's accumulation as first written, for the points with a weighted valid corner:
+    a running sum per value that skips the corners of weight 0 (``out`` rows of lost points are
+    left as they are)."""
+    E = coeffs.shape[1]
+    i0, t = np.empty(3, np.int64), np.empty(3)
+    rows, w = np.empty(8, np.int64), np.empty(8)
+    acc = np.empty(E)
+    for p in range(x.shape[0]):
+        if res > 0:
+            W = _corner_weights(x, p, lo, sp, n, valid, pos, depth, res, i0, t, rows, w)
+        else:
+            W = _plain_corner_weights(x, p, lo, sp, n, valid, i0, t, rows, w)
+        if W <= 0.0:
+            continue
+        acc[:] = 0.0
+        for k in range(8):
+            if w[k] != 0.0:
+                c = w[k] / W
+                for e in range(E):
+                    acc[e] += c * coeffs[rows[k], e]
+        out[p] = acc
+
+
+def _visibility_lighting(valid, vals, res=4, seed=0):
+    """ProbeLighting on GRID with random depth moments (so the Chebyshev weights vary)."""
+    rng = np.random.default_rng(seed)
+    b = synthetic_probes(GRID, vals, valid)
+    mu = rng.uniform(0.05, 1.5, size=(GRID.n_probes, res * res))
+    b.arrays["probe_depth"] = np.stack([mu, mu * mu + rng.uniform(0.0, 0.05, size=mu.shape)], -1).astype(np.float32)
+    return ProbeLighting(b, np.ones((1, 3)), visibility=True)
+
+
+@pytest.mark.parametrize("visibility", [False, True])
+def test_sample_equals_the_running_sum_that_skips_zero_weights_bit_for_bit(visibility):
+    """The sampler reads the 8 corners side by side, a corner of weight 0 (invalid, or t = 0 on a
+    face) reading a weighted corner's row with weight 0: the same bytes as skipping it, here with
+    the invalid probes' values 1e6 (they would show), points on faces, edges and at probes."""
+    rng = np.random.default_rng(11)
+    valid = rng.uniform(size=GRID.n_probes) > 0.25
+    vals = rng.uniform(-1.0, 1.0, size=(GRID.n_probes, 9, 3))
+    vals[~valid] = 1e6
+    pl = (_visibility_lighting(valid, vals) if visibility
+          else ProbeLighting(synthetic_probes(GRID, vals, valid), np.ones((1, 3))))
+    pl.coeffs = rng.uniform(-1.0, 1.0, size=pl.coeffs.shape)           # full float64 values
+    pl.coeffs[~valid] = 1e6
+    x = rng.uniform(np.asarray(GRID.lo) - 0.3, np.asarray(GRID.hi) + 0.3, size=(6000, 3))
+    x[:500] = GRID.points[rng.integers(0, GRID.n_probes, 500)]          # at probes
+    x[500:1500, 0] = GRID.points[rng.integers(0, GRID.n_probes, 1000), 0]   # on faces
+    x[1500:2000, 1:] = GRID.points[rng.integers(0, GRID.n_probes, 500), 1:]  # on edges
+    got = pl.sample(x).reshape(len(x), -1)
+    ref = np.full_like(got, np.nan)
+    _sample_skipping_zero_weights(x, np.asarray(GRID.lo, np.float64), GRID.spacing, np.asarray(GRID.shape, np.int64),
+                                  pl._valid_u8, np.ascontiguousarray(pl.coeffs.reshape(GRID.n_probes, -1)), pl._pos,
+                                  pl._depth, pl._depth_res, ref)
+    kept = ~np.isnan(ref[:, 0])
+    assert kept.sum() > 5000 and (~kept).sum() > 0
+    assert got[kept].tobytes() == ref[kept].tobytes()
+    assert np.abs(got).max() < 1e6                                     # no invalid probe leaks in
+
+
+@pytest.mark.parametrize("shape", [(7, 4, 6), (5, 1, 4), (1, 1, 6), (9, 2, 9), (1, 9, 1)])
+def test_lost_points_take_the_brute_force_nearest_probe_from_the_cell_candidates(shape):
+    """The sampler finds a lost point's probe in its cell's candidate list (_lost_candidates); on
+    sparse grids (15% valid, so lists reach far) and grids with axes of one probe, at random
+    points, lattice sites and cell centres (planted ties), every lost point gets the brute-force
+    nearest valid probe (lowest row on a tie), exactly _nearest_valid_row's, on 1 and 2 threads."""
+    hi = tuple(lo + (1.1 * (a + 1) if m > 1 else 0.0) for a, (lo, m) in enumerate(zip((-1.0, 0.0, 2.0), shape)))
+    grid = ProbeGrid((-1.0, 0.0, 2.0), hi, shape)
+    rng = np.random.default_rng(sum(shape) + 3)
+    valid = rng.uniform(size=grid.n_probes) < 0.15
+    valid[rng.integers(grid.n_probes)] = True
+    vals = rng.uniform(-1.0, 1.0, size=(grid.n_probes, 4, 3))
+    pl = ProbeLighting(synthetic_probes(grid, vals, valid), np.ones((1, 3)))
+    pl.coeffs = rng.uniform(-1.0, 1.0, size=pl.coeffs.shape)
+    lo, sp = np.asarray(grid.lo), grid.spacing
+    cells = rng.integers(0, np.maximum(np.asarray(shape) - 1, 1), size=(300, 3))
+    x = np.concatenate([rng.uniform(lo - 0.5, np.asarray(grid.hi) + 0.5, size=(2000, 3)), grid.points,
+                        lo + (cells + 0.5 * (np.asarray(shape) > 1)) * sp])
+    before = numba.get_num_threads()
+    try:
+        numba.set_num_threads(1)
+        one = pl.sample(x)
+        numba.set_num_threads(min(2, numba.config.NUMBA_NUM_THREADS))
+        two = pl.sample(x)
+    finally:
+        numba.set_num_threads(before)
+    assert one.tobytes() == two.tobytes()
+    g = _grid_coords(pl, x)
+    n = np.asarray(shape, np.int64)
+    W = np.zeros(len(x))
+    i0 = np.minimum(np.floor(g), np.maximum(n - 2, 0)).astype(np.int64)
+    t = g - i0
+    for k in range(8):
+        c = np.array([(k >> 2) & 1, (k >> 1) & 1, k & 1])
+        ic = np.minimum(i0 + c, n - 1)
+        W += np.prod(np.where(c == 1, t, 1.0 - t), axis=1) * valid[(ic[:, 0] * n[1] + ic[:, 1]) * n[2] + ic[:, 2]]
+    lost = W <= 0
+    assert lost.sum() >= 20
+    brute = np.array([_brute_nearest(pl, valid, q) for q in pl._lattice(g[lost])])
+    search = [_nearest_valid_row(gi, np.asarray(grid.lo, np.float64), sp, n, valid.astype(np.uint8)) for gi in g[lost]]
+    np.testing.assert_array_equal(search, brute)
+    assert one[lost].tobytes() == pl.coeffs[brute].tobytes()

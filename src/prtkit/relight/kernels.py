@@ -48,7 +48,8 @@ from numba import njit
 
 from ..parallel import helper_pool as _thread_pool
 from .kernel_rows import split_rows, store_glossy  # noqa: F401  (shared with exit_transfer, glossy_rgb)
-from .row_order import aligned_table, diffuse_rows8, fill_row_table
+from .row_order import (aligned_table, aligned_table32, diffuse_rows8, diffuse_rows8_f32, fill_row_table,
+                        fill_row_table32)
 
 # ---------------------------------------------------------------------------- cluster tables
 
@@ -537,7 +538,7 @@ def _cluster_split(starts: np.ndarray) -> int:
 
 
 def diffuse_frame(A32, l, stream: StreamingWeights, albedo=None, *, threads: int = 1, out=None,
-                  rows=None) -> np.ndarray:
+                  rows=None, precision: str = "float64") -> np.ndarray:
     """One compiled diffuse CPCA frame: cluster table then per-vertex accumulation, ``(V, 3)``.
 
     Parameters
@@ -560,13 +561,27 @@ def diffuse_frame(A32, l, stream: StreamingWeights, albedo=None, *, threads: int
         Written in place and returned (the float64 sums rounded once); else a new float64 array.
     rows : (C, n2, K (P+1)) float32, optional
         :func:`table_rows` of ``A32``, kept by the caller: the faster cluster table.
+    precision : {"float64", "float32"}
+        ``"float32"`` (opt-in; layout "rows" and a float32 ``out`` only): the row pass in single
+        precision (:func:`prtkit.relight.row_order.diffuse_rows8_f32`: the same float64 table
+        rounded once to float32, 4-lane float32 sums), within ``7 u |a| sum_j |w_j E_j|``
+        (u = 2^-24; 8 u with a float64 albedo) of the float64 frame's float32 output.
 
     The table and the per-vertex sums are accumulated in float64, so the result equals
     :func:`diffuse_table` + :func:`diffuse_cpca` (numpy) on the same stored values up to
     summation order.  snorm weights: the decode factors multiply the table (``Ec[k, c, j+1] s_kj / Q``).
     """
+    if precision != "float64":
+        from ..errors import InputError
+
+        if precision != "float32":
+            raise InputError(f"precision must be 'float64' or 'float32', got {precision!r}")
+        if stream.layout != "rows" or not (isinstance(out, np.ndarray) and out.dtype == np.float32
+                                           and out.flags.c_contiguous):
+            raise InputError("precision='float32' needs the row-order weights layout (P = 8) and a C-contiguous "
+                             "float32 out")
     if stream.layout == "rows":
-        return _row_order_frame(A32, l, stream, albedo, threads, out, rows)
+        return _row_order_frame(A32, l, stream, albedo, threads, out, rows, precision == "float32")
     Ec = cluster_table(A32, l, rows)
     if stream.decode is not None:
         Ec[:, :, 1:] *= stream.decode[:, None, :]
@@ -598,10 +613,13 @@ def diffuse_frame(A32, l, stream: StreamingWeights, albedo=None, *, threads: int
 _NO_FACTORS = np.zeros((0, 0))
 
 
-def _row_order_frame(A32, l, stream: StreamingWeights, albedo, threads: int, out, rows) -> np.ndarray:
+def _row_order_frame(A32, l, stream: StreamingWeights, albedo, threads: int, out, rows,
+                     single: bool = False) -> np.ndarray:
     """:func:`diffuse_frame` for layout "rows": the table written straight into the row-order
     records (:func:`prtkit.relight.row_order.fill_row_table`: relit cluster vectors, times the
-    snorm decode factors, times a per-cluster albedo), then one pass over the rows."""
+    snorm decode factors, times a per-cluster albedo), then one pass over the rows.  ``single``
+    (float32 ``out``, checked by the caller): that table rounded to float32
+    (:func:`~prtkit.relight.row_order.fill_row_table32`) and the single-precision row pass."""
     K, J = A32.shape[1], A32.shape[2]
     if rows is not None:
         E = np.empty((K * J, 3))
@@ -624,7 +642,12 @@ def _row_order_frame(A32, l, stream: StreamingWeights, albedo, threads: int, out
         alb = np.broadcast_to(alb, (V, 3)).astype(np.float64)
     alb = np.ascontiguousarray(alb)
     dst = out if out.flags.c_contiguous and out.dtype in (np.float32, np.float64) else np.empty((V, 3))
-    split_rows(diffuse_rows8, V, threads, stream.ids, stream.weights, tab, alb, albedo is not None, dst)
+    if single:
+        tab32 = aligned_table32(K)
+        fill_row_table32(tab, tab32)
+        split_rows(diffuse_rows8_f32, V, threads, stream.ids, stream.weights, tab32, alb, albedo is not None, dst)
+    else:
+        split_rows(diffuse_rows8, V, threads, stream.ids, stream.weights, tab, alb, albedo is not None, dst)
     if dst is not out:
         out[...] = dst
     return out

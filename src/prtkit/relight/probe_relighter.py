@@ -38,35 +38,52 @@ def _combine(cluster, weights, table, out):
     cluster (P,) int32; weights (P, J) float32; table (K, J + 1, E) float64; out (P, E) float64,
     E = m2 * 3 (the probe's incident SH, coefficient-major, channel fastest).
 
-    The sum over j runs in order, one fused multiply-add per term, into a scratch row; four terms
-    go through each coefficient per pass over the row (a quarter of the scratch loads and
-    stores, and the same chain of roundings as one term per pass, hence the same bytes).  One
-    thread: at 10k probes the loop takes under a millisecond, and a parallel version (blocks of
-    probes, same bytes) measured slower in the median on the shared two-core benchmark machine,
-    where the second thread often waits to be scheduled.
+    The sum over j runs in order, one fused multiply-add per term, into the output row: the first
+    eight terms (J >= 8; the default eight PCA weights) in one pass from ``table[k, 0]``, then
+    four terms per pass over the row, then one (fewer loads and stores of the row, and the same
+    chain of roundings as one term per pass, hence the same bytes).  One thread: at 10k probes
+    the loop takes under a millisecond, and a parallel version (blocks of probes, same bytes)
+    measured slower in the median on the shared two-core benchmark machine, where the second
+    thread often waits to be scheduled.
     """
     P, J = weights.shape
     E = table.shape[2]
-    J4 = J - J % 4
-    acc = np.empty(E)
     for p in range(P):
-        k = cluster[p]
-        for e in range(E):
-            acc[e] = table[k, 0, e]
-        for j in range(0, J4, 4):
+        t = table[cluster[p]]
+        o = out[p]
+        j = 0
+        if J >= 8:
+            w0, w1 = np.float64(weights[p, 0]), np.float64(weights[p, 1])
+            w2, w3 = np.float64(weights[p, 2]), np.float64(weights[p, 3])
+            w4, w5 = np.float64(weights[p, 4]), np.float64(weights[p, 5])
+            w6, w7 = np.float64(weights[p, 6]), np.float64(weights[p, 7])
+            for e in range(E):
+                a = t[0, e] + w0 * t[1, e]
+                a = a + w1 * t[2, e]
+                a = a + w2 * t[3, e]
+                a = a + w3 * t[4, e]
+                a = a + w4 * t[5, e]
+                a = a + w5 * t[6, e]
+                a = a + w6 * t[7, e]
+                o[e] = a + w7 * t[8, e]
+            j = 8
+        else:
+            for e in range(E):
+                o[e] = t[0, e]
+        while j + 4 <= J:
             w0, w1 = np.float64(weights[p, j]), np.float64(weights[p, j + 1])
             w2, w3 = np.float64(weights[p, j + 2]), np.float64(weights[p, j + 3])
             for e in range(E):
-                a = acc[e] + w0 * table[k, j + 1, e]
-                a = a + w1 * table[k, j + 2, e]
-                a = a + w2 * table[k, j + 3, e]
-                acc[e] = a + w3 * table[k, j + 4, e]
-        for j in range(J4, J):
+                a = o[e] + w0 * t[j + 1, e]
+                a = a + w1 * t[j + 2, e]
+                a = a + w2 * t[j + 3, e]
+                o[e] = a + w3 * t[j + 4, e]
+            j += 4
+        while j < J:
             w = np.float64(weights[p, j])
             for e in range(E):
-                acc[e] += w * table[k, j + 1, e]
-        for e in range(E):
-            out[p, e] = acc[e]
+                o[e] += w * t[j + 1, e]
+            j += 1
 
 
 def _per_channel(A: np.ndarray, C: int) -> list[np.ndarray]:

@@ -129,21 +129,22 @@ SAMPLE_BLOCK = 2048
 
 
 @njit(cache=True, nogil=True, boundscheck=False, fastmath={"contract"}, parallel=True)
-def _trilinear(x, lo, sp, n, valid, coeffs, pos, depth, res, out):
+def _trilinear(x, lo, sp, n, valid, coeffs, pos, depth, res, start, cand, cpts, out):
     """Trilinear sampling over valid probes (the module docstring's rule), compiled.
 
     x (N, 3) float64 points; lo (3,), sp (3,) float64 the lattice's first point and spacing (0 on
     an axis of one probe); n (3,) int64 its shape; valid (P,) uint8; coeffs (P, E) float64 the
     probes' values; pos (P, 3) float64 where the probes are and depth (P, res^2, 2) float64 their
     depth moments, used when res > 0 (each corner's weight times its Chebyshev visibility of the
-    point).  Writes out (N, E) float64 = sum_k w_k coeffs[r_k] / sum_k w_k over the valid corners,
-    or where every corner with a weight is invalid the nearest valid probe's row
-    (:func:`_nearest_valid_row`).  Blocks of :data:`SAMPLE_BLOCK` points run in parallel; each
+    point); start, cand, cpts the cells' nearest-probe candidates (:func:`_lost_candidates`).  Writes
+    out (N, E) float64 = sum_k (w_k / sum_k w_k) coeffs[r_k] over the valid corners, or where every
+    corner with a weight is invalid the nearest valid probe's row (:func:`_nearest_valid_row`'s,
+    found by :func:`_nearest_candidate`).  Blocks of :data:`SAMPLE_BLOCK` points run in parallel; each
     point's arithmetic is the same on any thread.
     """
     N = x.shape[0]
     for b in prange((N + SAMPLE_BLOCK - 1) // SAMPLE_BLOCK):
-        _trilinear_block(x, lo, sp, n, valid, coeffs, pos, depth, res, out,
+        _trilinear_block(x, lo, sp, n, valid, coeffs, pos, depth, res, start, cand, cpts, out,
                          b * SAMPLE_BLOCK, min(N, (b + 1) * SAMPLE_BLOCK))
 
 
@@ -199,7 +200,7 @@ def _plain_corner_weights(x, p, lo, sp, n, valid, i0, t, rows, w):
     return W
 
 
-@njit(cache=True, nogil=True, boundscheck=False)
+@njit(cache=True, nogil=True, boundscheck=False, fastmath=False)
 def _nearest_valid_row(g, lo, sp, n, valid):
     """Row of the valid lattice probe nearest the grid coordinates ``g (3,)`` (clamped to the
     lattice), by Euclidean distance in world units, lowest row on a tie: the module docstring's
@@ -207,9 +208,11 @@ def _nearest_valid_row(g, lo, sp, n, valid):
 
     The search visits growing shells of lattice cubes around g's cell and stops once the nearest
     valid probe found is closer than any lattice point outside the cube can be (the gap to the
-    cube's faces, in world units), so it reads only the probes near the point.  No fastmath: the
-    world positions ``lo + g * spacing`` and ``lo + i * spacing`` and the squared distances are
-    rounded as numpy and the k-d tree round them, so both pick the same probe.
+    cube's faces, in world units), so it reads only the probes near the point.  No fastmath, set
+    explicitly (a numba callee without its own setting inherits its caller's, here the sampler's
+    fused multiply-adds, which would round the distances otherwise, depending on which caller
+    compiled it first): the world positions ``lo + g * spacing`` and ``lo + i * spacing`` and the
+    squared distances are rounded as numpy and the k-d tree round them, so both pick the same probe.
     """
     q = np.empty(3)
     c = np.empty(3, np.int64)
@@ -255,42 +258,195 @@ def _nearest_valid_row(g, lo, sp, n, valid):
         r += 1
 
 
+#: Relative slack of the candidate bound of :func:`_lost_candidates` (and, times 1e-6 and the
+#: lattice's squared extent, its absolute slack): far above the rounding of the squared distances (~1e-16 relative),
+#: so rounding can never leave the nearest probe (or a tied one) out of a cell's list.
+CANDIDATE_SLACK = 1e-6
+
+
+@njit(cache=True, nogil=True, boundscheck=False, fastmath=False, parallel=True)
+def _lost_candidates(lo, sp, n, valid):
+    """For every lattice cell where a point can be lost (a corner is invalid), the valid probes
+    that can be nearest to some point of the cell: ``(start (C+1,) int64, rows (M,) int64,
+    pts (M, 3) float64)``, cell c's probes (ascending rows, and their lattice positions
+    ``lo + i * spacing``) being ``start[c]:start[c+1]``, C the number of cells (an axis of one probe
+    counts one cell).
+
+    For the cell's box B (world units) let ``U = min_v max_{q in B} |q - v|^2`` over the valid
+    probes v.  The nearest valid probe v* of any q in B has ``|q - v*|^2 <= U``, so its distance to
+    the box is within U: the list holds every valid v whose squared box distance is <= U (plus
+    :data:`CANDIDATE_SLACK`), ties included.  Scanning it with the search's own rounding
+    (:func:`_nearest_candidate`) gives exactly :func:`_nearest_valid_row`'s row while reading a few
+    dozen probes instead of growing shells through an invalid region.  The bound U starts from the
+    valid probe nearest the cell's centre (:func:`_nearest_valid_row`), and only the lattice cube
+    it allows is scanned.  No fastmath: the positions ``pts`` must be rounded as the search rounds
+    them.  Built once per probe validity, in parallel over the cells (each cell alone: the same
+    lists on any thread count).
+    """
+    m0, m1, m2 = max(n[0] - 1, 1), max(n[1] - 1, 1), max(n[2] - 1, 1)
+    C = m0 * m1 * m2
+    ext = 0.0
+    for a in range(3):
+        ext += (abs(lo[a]) + abs(lo[a] + (n[a] - 1) * sp[a])) ** 2
+    count = np.zeros(C + 1, np.int64)
+    bound = np.full(C, -1.0)
+    cube = np.zeros((C, 6), np.int64)
+    for c in prange(C):                    # pass 1: each lost-capable cell's bound and list length
+        ci = np.empty(3, np.int64)
+        ci[0], ci[1], ci[2] = c // (m1 * m2), (c // m2) % m1, c % m2
+        lost = False
+        for k in range(8):
+            r = ((min(ci[0] + ((k >> 2) & 1), n[0] - 1) * n[1] + min(ci[1] + ((k >> 1) & 1), n[1] - 1)) * n[2]
+                 + min(ci[2] + (k & 1), n[2] - 1))
+            lost = lost or valid[r] == 0
+        if not lost:
+            continue
+        b0, b1, g = np.empty(3), np.empty(3), np.empty(3)
+        for a in range(3):
+            b0[a], b1[a] = lo[a] + ci[a] * sp[a], lo[a] + min(ci[a] + 1, n[a] - 1) * sp[a]
+            g[a] = ci[a] + (0.5 if n[a] > 1 else 0.0)
+        # a first bound from the valid probe nearest the cell's centre, then only the lattice
+        # cube that bound allows (the minimiser of U and every candidate lie in it)
+        r0 = _nearest_valid_row(g, lo, sp, n, valid)
+        U = 0.0
+        ci[0], ci[1], ci[2] = r0 // (n[1] * n[2]), (r0 // n[2]) % n[1], r0 % n[2]     # now r0's indices
+        for a in range(3):
+            e = max(abs(lo[a] + ci[a] * sp[a] - b0[a]), abs(lo[a] + ci[a] * sp[a] - b1[a]))
+            U += e * e
+        R = math.sqrt(U * (1.0 + CANDIDATE_SLACK) + CANDIDATE_SLACK * 1e-6 * ext)
+        for a in range(3):
+            if sp[a] > 0:
+                cube[c, 2 * a] = max(np.int64(math.floor((b0[a] - R - lo[a]) / sp[a])) - 1, 0)
+                cube[c, 2 * a + 1] = min(np.int64(math.ceil((b1[a] + R - lo[a]) / sp[a])) + 1, n[a] - 1)
+        for i in range(cube[c, 0], cube[c, 1] + 1):
+            for j in range(cube[c, 2], cube[c, 3] + 1):
+                for k in range(cube[c, 4], cube[c, 5] + 1):
+                    if valid[(i * n[1] + j) * n[2] + k]:
+                        ex = max(abs(lo[0] + i * sp[0] - b0[0]), abs(lo[0] + i * sp[0] - b1[0]))
+                        ey = max(abs(lo[1] + j * sp[1] - b0[1]), abs(lo[1] + j * sp[1] - b1[1]))
+                        ez = max(abs(lo[2] + k * sp[2] - b0[2]), abs(lo[2] + k * sp[2] - b1[2]))
+                        U = min(U, ex * ex + ey * ey + ez * ez)
+        B = U * (1.0 + CANDIDATE_SLACK) + CANDIDATE_SLACK * 1e-6 * ext
+        bound[c] = B
+        cnt = 0
+        for i in range(cube[c, 0], cube[c, 1] + 1):
+            for j in range(cube[c, 2], cube[c, 3] + 1):
+                for k in range(cube[c, 4], cube[c, 5] + 1):
+                    if valid[(i * n[1] + j) * n[2] + k]:
+                        ex = max(b0[0] - (lo[0] + i * sp[0]), (lo[0] + i * sp[0]) - b1[0], 0.0)
+                        ey = max(b0[1] - (lo[1] + j * sp[1]), (lo[1] + j * sp[1]) - b1[1], 0.0)
+                        ez = max(b0[2] - (lo[2] + k * sp[2]), (lo[2] + k * sp[2]) - b1[2], 0.0)
+                        cnt += ex * ex + ey * ey + ez * ez <= B
+        count[c + 1] = cnt
+    for c in range(C):
+        count[c + 1] += count[c]
+    rows = np.empty(count[C], np.int64)
+    pts = np.empty((count[C], 3))
+    for c in prange(C):                    # pass 2: the lists, in ascending rows
+        if bound[c] < 0.0:
+            continue
+        ci = np.empty(3, np.int64)
+        ci[0], ci[1], ci[2] = c // (m1 * m2), (c // m2) % m1, c % m2
+        b0, b1 = np.empty(3), np.empty(3)
+        for a in range(3):
+            b0[a], b1[a] = lo[a] + ci[a] * sp[a], lo[a] + min(ci[a] + 1, n[a] - 1) * sp[a]
+        o = count[c]
+        for i in range(cube[c, 0], cube[c, 1] + 1):
+            for j in range(cube[c, 2], cube[c, 3] + 1):
+                for k in range(cube[c, 4], cube[c, 5] + 1):
+                    if valid[(i * n[1] + j) * n[2] + k]:
+                        px, py, pz = lo[0] + i * sp[0], lo[1] + j * sp[1], lo[2] + k * sp[2]
+                        ex = max(b0[0] - px, px - b1[0], 0.0)
+                        ey = max(b0[1] - py, py - b1[1], 0.0)
+                        ez = max(b0[2] - pz, pz - b1[2], 0.0)
+                        if ex * ex + ey * ey + ez * ez <= bound[c]:
+                            rows[o] = (i * n[1] + j) * n[2] + k
+                            pts[o, 0], pts[o, 1], pts[o, 2] = px, py, pz
+                            o += 1
+    return count, rows, pts
+
+
+@njit(cache=True, nogil=True, boundscheck=False, fastmath=False)
+def _nearest_candidate(lo, sp, n, valid, i0, t, start, cand, cpts):
+    """The row :func:`_nearest_valid_row` gives a lost point of cell ``i0`` at clamped grid
+    coordinates ``i0 + t``, from the cell's candidates (:func:`_lost_candidates`: rows ``cand``,
+    lattice positions ``cpts``).  No fastmath (set explicitly, see :func:`_nearest_valid_row`): the
+    world position, the differences and the squared distances are rounded as there (the positions
+    ``lo + i * spacing`` are the same products), and the candidates come in ascending rows, so a
+    strict ``<`` keeps the lowest row on a tie."""
+    c = (i0[0] * max(n[1] - 1, 1) + i0[1]) * max(n[2] - 1, 1) + i0[2]
+    q0 = lo[0] + (i0[0] + t[0]) * sp[0]
+    q1 = lo[1] + (i0[1] + t[1]) * sp[1]
+    q2 = lo[2] + (i0[2] + t[2]) * sp[2]
+    best, best_row = np.inf, np.int64(-1)
+    for s in range(start[c], start[c + 1]):
+        d0 = q0 - cpts[s, 0]
+        d1 = q1 - cpts[s, 1]
+        d2 = q2 - cpts[s, 2]
+        d = d0 * d0 + d1 * d1 + d2 * d2
+        if d < best:
+            best, best_row = d, cand[s]
+    if best_row < 0:                       # not a lost-capable cell (cannot happen: a lost point's
+        g = np.empty(3)                    # heaviest corner is invalid); the search, to be safe
+        for a in range(3):
+            g[a] = i0[a] + t[a]
+        best_row = _nearest_valid_row(g, lo, sp, n, valid)
+    return best_row
+
+
 @njit(cache=True, nogil=True, boundscheck=False, fastmath={"contract"})
-def _trilinear_block(x, lo, sp, n, valid, coeffs, pos, depth, res, out, start, stop):
-    """:func:`_trilinear` for the points ``start:stop``."""
+def _trilinear_block(x, lo, sp, n, valid, coeffs, pos, depth, res, start, cand, cpts, out, p0, p1):
+    """:func:`_trilinear` for the points ``p0:p1``."""
     E = coeffs.shape[1]
     i0 = np.empty(3, np.int64)
     t = np.empty(3)
-    g = np.empty(3)
     rows = np.empty(8, np.int64)
     w = np.empty(8)
-    acc = np.empty(E)
-    for p in range(start, stop):
+    for p in range(p0, p1):
         if res > 0:
             W = _corner_weights(x, p, lo, sp, n, valid, pos, depth, res, i0, t, rows, w)
         else:
             W = _plain_corner_weights(x, p, lo, sp, n, valid, i0, t, rows, w)
         if W <= 0.0:                       # every corner with a weight is invalid: the nearest valid probe
-            for a in range(3):
-                g[a] = i0[a] + t[a]        # the clamped grid coordinate again, exactly (t = g - i0 is exact)
-            r = _nearest_valid_row(g, lo, sp, n, valid)
+            r = _nearest_candidate(lo, sp, n, valid, i0, t, start, cand, cpts)
             for e in range(E):
                 out[p, e] = coeffs[r, e]
             continue
-        for e in range(E):
-            acc[e] = 0.0
+        # The 8 normalised weights (normalised first: one valid corner gives exactly its value) in
+        # registers, then each value's chain 0 + c_0 v_0 + ... + c_7 v_7 (fused), one pass over the
+        # row with the 8 corner rows read side by side (vectorises over the values).  A corner of
+        # weight 0 reads a weighted corner's row instead (finite values): c v = +-0 then, and adding
+        # it leaves the sum's bytes unchanged (the sum starts at +0 and never becomes -0), so this is
+        # the same bytes as skipping it, without a branch per corner.
+        rz = rows[0]
         for k in range(8):
             if w[k] != 0.0:
-                c = w[k] / W               # normalised first: one valid corner gives exactly its value
-                r = rows[k]
-                for e in range(E):
-                    acc[e] += c * coeffs[r, e]
+                rz = rows[k]
+        c0, c1, c2, c3 = w[0] / W, w[1] / W, w[2] / W, w[3] / W
+        c4, c5, c6, c7 = w[4] / W, w[5] / W, w[6] / W, w[7] / W
+        r0 = rows[0] if w[0] != 0.0 else rz
+        r1 = rows[1] if w[1] != 0.0 else rz
+        r2 = rows[2] if w[2] != 0.0 else rz
+        r3 = rows[3] if w[3] != 0.0 else rz
+        r4 = rows[4] if w[4] != 0.0 else rz
+        r5 = rows[5] if w[5] != 0.0 else rz
+        r6 = rows[6] if w[6] != 0.0 else rz
+        r7 = rows[7] if w[7] != 0.0 else rz
         for e in range(E):
-            out[p, e] = acc[e]
+            s = 0.0
+            s += c0 * coeffs[r0, e]
+            s += c1 * coeffs[r1, e]
+            s += c2 * coeffs[r2, e]
+            s += c3 * coeffs[r3, e]
+            s += c4 * coeffs[r4, e]
+            s += c5 * coeffs[r5, e]
+            s += c6 * coeffs[r6, e]
+            s += c7 * coeffs[r7, e]
+            out[p, e] = s
 
 
 @njit(cache=True, nogil=True, boundscheck=False, fastmath={"contract"}, parallel=True)
-def _trilinear_dot(x, lo, sp, n, valid, coeffs, pos, depth, res, vec, out):
+def _trilinear_dot(x, lo, sp, n, valid, coeffs, pos, depth, res, start, cand, cpts, vec, out):
     """``out[p, c] = sum_i vec[p, min(c, C-1), i] * L(x_p)[i, c]`` without forming L(x_p), compiled.
 
     The weights of :func:`_trilinear` (same arguments), ``coeffs (P, m2, 3)`` float64 the probes'
@@ -303,7 +459,6 @@ def _trilinear_dot(x, lo, sp, n, valid, coeffs, pos, depth, res, vec, out):
     for b in prange((N + SAMPLE_BLOCK - 1) // SAMPLE_BLOCK):
         i0 = np.empty(3, np.int64)
         t = np.empty(3)
-        g = np.empty(3)
         rows = np.empty(8, np.int64)
         w = np.empty(8)
         C1 = vec.shape[1] - 1
@@ -313,9 +468,7 @@ def _trilinear_dot(x, lo, sp, n, valid, coeffs, pos, depth, res, vec, out):
             else:
                 W = _plain_corner_weights(x, p, lo, sp, n, valid, i0, t, rows, w)
             if W <= 0.0:                   # the nearest valid probe alone
-                for a in range(3):
-                    g[a] = i0[a] + t[a]
-                r = _nearest_valid_row(g, lo, sp, n, valid)
+                r = _nearest_candidate(lo, sp, n, valid, i0, t, start, cand, cpts)
                 s0 = s1 = s2 = 0.0
                 for i in range(vec.shape[2]):
                     s0 += vec[p, 0, i] * coeffs[r, i, 0]
@@ -397,6 +550,7 @@ class ProbeLighting:
             raise BundleKindError("every probe of this bundle is invalid (inside geometry); nothing to interpolate")
         self.order_out = int(bundle.meta["probes"]["order_out"])
         self._tree = None
+        self._candidates = None
         self._relighter = None
         if per_frame:
             from .probe_relighter import ProbeRelighter
@@ -475,6 +629,19 @@ class ProbeLighting:
         (:func:`_trilinear`; the same values up to rounding order)."""
         return self._interpolate(self.coeffs, _check_points(points))
 
+    def _lost_candidates(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The cells' nearest-valid candidates (:func:`_lost_candidates`), built on first use (the
+        validity never changes); empty lists when every probe is valid (no point is ever lost)."""
+        if self._candidates is None:
+            n = np.asarray(self.grid.shape, np.int64)
+            if self.valid.all():
+                C = int(np.prod(np.maximum(n - 1, 1)))
+                self._candidates = (np.zeros(C + 1, np.int64), np.zeros(0, np.int64), np.zeros((0, 3)))
+            else:
+                self._candidates = _lost_candidates(np.asarray(self.grid.lo, np.float64), self.grid.spacing, n,
+                                                    self._valid_u8)
+        return self._candidates
+
     def _interpolate(self, values: np.ndarray, x: np.ndarray) -> np.ndarray:
         """``values (P, m2, 3)`` per probe at the checked points ``x (N, 3)``: ``(N, m2, 3)`` float64."""
         P, m2 = values.shape[:2]
@@ -485,7 +652,7 @@ class ProbeLighting:
         out = np.empty((x.shape[0], m2 * 3))
         _trilinear(np.ascontiguousarray(x), np.asarray(self.grid.lo, np.float64), sp,
                    np.asarray(self.grid.shape, np.int64), self._valid_u8, flat, self._pos, self._depth,
-                   self._depth_res, out)
+                   self._depth_res, *self._lost_candidates(), out)
         return out.reshape(-1, m2, 3)
 
     def sample_dot(self, points, vectors) -> np.ndarray:
@@ -506,7 +673,7 @@ class ProbeLighting:
         out = np.empty((x.shape[0], 3))
         _trilinear_dot(np.ascontiguousarray(x), np.asarray(self.grid.lo, np.float64), self.grid.spacing,
                        np.asarray(self.grid.shape, np.int64), self._valid_u8, coeffs, self._pos, self._depth,
-                       self._depth_res, v, out)
+                       self._depth_res, *self._lost_candidates(), v, out)
         return out
 
     def irradiance(self, points, normals) -> np.ndarray:

@@ -60,6 +60,10 @@ class Relighter:
         Compiled frames (diffuse raw and CPCA, glossy CPCA): threads of the per-vertex pass.  None:
         two from :data:`prtkit.relight.kernels.PARALLEL_MIN_VERTICES` vertices (diffuse) or
         :data:`~prtkit.relight.kernels.GLOSSY_PARALLEL_MIN_VERTICES` (glossy) on a multi-core machine.
+    precision : {"float64", "float32"}
+        ``"float32"`` (opt-in; compiled diffuse CPCA with P = 8): frames written into a float32
+        ``out=`` use the single-precision row pass (:mod:`prtkit.relight.row_order`), within
+        ``7 * 2**-24 * |albedo| * sum |terms|`` of the default; every other frame is the float64 one.
     light_terms : int >= 1, optional
         Wavelet cube-map bundles: lighting terms kept per frame (default: every term).
     fixed_view : bool

@@ -29,6 +29,10 @@ and the single-row code): the result does not depend on how rows are split over 
 Table layout (:func:`row_table`): per cluster :data:`RECORD` = 32 float64 (256 bytes, 4 cache
 lines), channel c at ``10 c``: ``[E[k,c,0], 0, E[k,c,1], ..., E[k,c,8]]``, then 2 zeros;
 K = 256 clusters make 64 KB.
+
+``precision="float32"`` (opt-in, float32 output; :func:`diffuse_rows8_f32`, the section
+"float32 precision" below): the same pass in 4-lane float32 vectors on the table rounded once to
+float32, within ``7 u |a| sum_j |w_j E_j|`` (u = 2^-24) of this kernel's float32 output.
 """
 
 from __future__ import annotations
@@ -235,3 +239,203 @@ def diffuse_rows8(ids, W, tab, albedo, use_albedo, out, start, stop):
         _rows8(ids[start:stop], W[start:stop], tab, albedo[start:stop], out[start:stop])
     else:
         _rows8(ids[start:stop], W[start:stop], tab, None, out[start:stop])
+
+
+# ---------------------------------------------------------------------------- float32 precision
+# ``precision="float32"`` (opt-in, float32 output): the same row-order pass with the table and
+# the sums in single precision, 4-lane float32 vectors (one native 128-bit operation each on
+# Zen 1, where the float64 kernel above needs two 2-lane operations for the same products).
+#
+# Table (:func:`fill_row_table32`): per cluster :data:`RECORD32` = 28 float32 (112 bytes: a
+# multiple of 16, so no 16-byte load straddles a cache line): ``[E0_0, E0_1, E0_2, 0]`` (the
+# three channels' mean terms), then channel c at ``4 + 8 c``: ``[E1, ..., E8]`` - the float64
+# :func:`fill_row_table` values (snorm decode and per-cluster albedo folded in) each rounded
+# once to float32; K = 256 make 28 KB, inside Zen 1's 32 KB L1.  A row's weights are two 4-lane
+# float32 vectors ``wa = (w0..w3)``, ``wb = (w4..w7)`` (float16 and the snorm integers convert
+# exactly); per channel ``acc = fma(wb, (E5..E8), fma(wa, (E1..E4), (E0_c, 0, 0, 0)))``, the
+# start vector cut out of the mean-term vector by one shuffle against zero (one load instead of
+# three mostly-zero ones) - lane 0 holds ``E0 + w0 E1 + w4 E5``, lane m
+# ``w_m E_m+1 + w_m+4 E_m+5`` - and the channel sum is ``(acc0 + acc2) + (acc1 + acc3)``.  Rows
+# go in fours: their 12 chains, four at a time, reduce by a 4 x 4 transpose folded into the adds
+# (:func:`_reduce4`: in-lane shuffles, no lane crossing, no ``haddps``) to 3 vectors that are
+# already the 12 outputs in memory order, multiplied by the 12 contiguous albedo values and
+# stored as three 16-byte vectors.  The 1-3 rows left over take the same chains and the same
+# reduction tree one at a time, so each output has one fixed sequence of operations wherever the
+# thread split falls: 1 and 2 threads give the same bytes.
+#
+# Measured (4,096 rows in cache, K = 256, float32 albedo, one thread, CPU time, interleaved
+# best of 9, shared 2-core machine at load ~3): float64 kernel -> this one, float32 weights
+# 7.5 -> 4.0 ns per row, float16 7.6 -> 4.7, snorm16 7.8 -> 4.7, snorm8 7.8 -> 4.8 ns.
+#
+# Error (u = 2^-24): each table value carries one rounding (<= u relative), each chain value
+# two fma roundings and two adds: ``|S32 - S| <= (5 u + O(u^2)) sum_j |w_j E_j|``, S the exact
+# sum of the float64 table's terms (``E_0`` counted as a term); the albedo multiply adds one
+# rounding (two for a float64 albedo, rounded to float32 first).  Against the float64 frame's
+# float32 output (itself ``S`` rounded once): ``|out32p - out64| <= 7 u |a| sum_j |w_j E_j|``
+# (8 u with a float64 albedo), i.e. a few float32 ulps of the sum of |terms|.
+
+#: float32 values per cluster record of the float32 row-order table.
+RECORD32 = 28
+#: float32 values per channel inside a float32 record (its 8 component values, from offset 4).
+CHANNEL32 = 8
+
+_F4 = ir.VectorType(ir.FloatType(), 4)
+
+
+def aligned_table32(K: int) -> np.ndarray:
+    """An uninitialised flat ``(K * RECORD32,)`` float32 table, 64-byte aligned."""
+    buf = np.empty(K * RECORD32 + 16, np.float32)
+    start = (-buf.ctypes.data % 64) // 4
+    return buf[start:start + K * RECORD32]
+
+
+@njit(cache=True, nogil=True, boundscheck=False)
+def fill_row_table32(tab, tab32):
+    """The float32 table from the float64 one: ``tab (K * RECORD,)`` (:func:`fill_row_table` /
+    :func:`row_table` layout) -> ``tab32 (K * RECORD32,)`` (all of it written), each value
+    rounded once to float32."""
+    K = tab32.shape[0] // RECORD32
+    for k in range(K):
+        tab32[k * RECORD32 + 3] = np.float32(0.0)
+        for c in range(3):
+            s = k * RECORD + CHANNEL * c
+            tab32[k * RECORD32 + c] = np.float32(tab[s])
+            d = k * RECORD32 + 4 + CHANNEL32 * c
+            for j in range(8):
+                tab32[d + j] = np.float32(tab[s + 2 + j])
+
+
+def _weight_quads(builder, context, wty, w, iv):
+    """Row ``iv`` of the ``(V, 8)`` weights ``w`` as two 4-lane float32 vectors ``(w0..w3)``,
+    ``(w4..w7)``, exactly (the conversions of :func:`_weight_pairs`, without the widening)."""
+    dt = wty.dtype
+    row = builder.gep(_data(context, builder, wty, w), [builder.mul(iv, ir.Constant(iv.type, 8))])
+    if dt == types.float32:
+        x = builder.load(builder.bitcast(row, ir.VectorType(ir.FloatType(), 8).as_pointer()), align=4)
+    elif dt == types.uint16:
+        h = builder.load(builder.bitcast(row, ir.VectorType(ir.HalfType(), 8).as_pointer()), align=2)
+        x = builder.fpext(h, ir.VectorType(ir.FloatType(), 8))        # binary16 -> binary32 exactly
+    else:
+        ity = ir.IntType(16 if dt == types.int16 else 8)
+        q = builder.load(builder.bitcast(row, ir.VectorType(ity, 8).as_pointer()), align=1)
+        x = builder.sitofp(q, ir.VectorType(ir.FloatType(), 8))           # exact: |q| < 2^15
+    return [_shuffle(builder, x, x, [0, 1, 2, 3]), _shuffle(builder, x, x, [4, 5, 6, 7])]
+
+
+def _chains32(builder, context, signature, args, r):
+    """The three channel chains of row ``i + r`` (4-lane float32, see the section comment)."""
+    _, w, t, _, iv = args[:5]
+    bo = args[5 + r]
+    wq = _weight_quads(builder, context, signature.args[1], w, builder.add(iv, ir.Constant(iv.type, r)))
+    tdata = _data(context, builder, signature.args[2], t)
+    fma = cgutils.get_or_insert_function(builder.module, ir.FunctionType(_F4, [_F4, _F4, _F4]), "llvm.fma.v4f32")
+
+    def record(off):
+        p = builder.gep(tdata, [builder.add(bo, ir.Constant(bo.type, off))])
+        return builder.load(builder.bitcast(p, _F4.as_pointer()), align=16)
+
+    e0 = record(0)                                                     # (E0_0, E0_1, E0_2, 0)
+    zero = ir.Constant(_F4, [0.0] * 4)
+    acc = []
+    for c in range(3):
+        a = _shuffle(builder, e0, zero, [c, 4, 4, 4])                  # (E0_c, 0, 0, 0)
+        a = builder.call(fma, [wq[0], record(4 + CHANNEL32 * c), a])
+        a = builder.call(fma, [wq[1], record(4 + CHANNEL32 * c + 4), a])
+        acc.append(a)
+    return acc
+
+
+def _reduce4(builder, a, b, c, d):
+    """``(sum a, sum b, sum c, sum d)`` of four 4-lane vectors, each ``(x0 + x2) + (x1 + x3)``: a
+    4 x 4 transpose folded into the adds (``unpcklps``/``unpckhps``, ``movlhps``/``movhlps``:
+    4 in-lane shuffles and 3 adds).  Not ``haddps``: 4 operations each on Zen 1, 9 of them for 12
+    sums measured slower."""
+    ab = builder.fadd(_shuffle(builder, a, b, [0, 4, 1, 5]), _shuffle(builder, a, b, [2, 6, 3, 7]))
+    cd = builder.fadd(_shuffle(builder, c, d, [0, 4, 1, 5]), _shuffle(builder, c, d, [2, 6, 3, 7]))
+    return builder.fadd(_shuffle(builder, ab, cd, [0, 1, 4, 5]), _shuffle(builder, ab, cd, [2, 3, 6, 7]))
+
+
+def _finish32(context, builder, signature, args, sums, n_values):
+    """``out`` (flat float32, ``n_values`` from ``3 i``) = the 4-lane sums ``sums``, times the
+    albedo (float32, or float64 rounded to float32) when it is an array."""
+    o, _, _, al, iv = args[:5]
+    aty = signature.args[3]
+    odata = _data(context, builder, signature.args[0], o)
+    adata = _data(context, builder, aty, al) if isinstance(aty, types.Array) else None
+    base = builder.mul(iv, ir.Constant(iv.type, 3))
+    if n_values == 12:
+        for g, y in enumerate(sums):
+            off = builder.add(base, ir.Constant(base.type, 4 * g))
+            if adata is not None:
+                f32_alb = aty.dtype == types.float32
+                vty = _F4 if f32_alb else ir.VectorType(ir.DoubleType(), 4)
+                av = builder.load(builder.bitcast(builder.gep(adata, [off]), vty.as_pointer()),
+                                  align=4 if f32_alb else 8)
+                y = builder.fmul(y, av if f32_alb else builder.fptrunc(av, _F4))
+            builder.store(y, builder.bitcast(builder.gep(odata, [off]), _F4.as_pointer()), align=4)
+        return
+    y = sums[0]                                                        # one row: lanes 0-2
+    for c in range(3):
+        off = builder.add(base, ir.Constant(base.type, c))
+        v = builder.extract_element(y, ir.Constant(_I32, c))
+        if adata is not None:
+            a = builder.load(builder.gep(adata, [off]))
+            v = builder.fmul(v, a if aty.dtype == types.float32 else builder.fptrunc(a, ir.FloatType()))
+        builder.store(v, builder.gep(odata, [off]))
+
+
+@intrinsic
+def _quad8f(typingctx, out, W, tab32, albedo, i, b0, b1, b2, b3):
+    """Rows ``i .. i+3`` in float32: ``out[i:i+4]`` (C-contiguous ``(V, 3)`` float32) = their sums
+    against the float32 records at ``tab32[b0:]`` .. ``tab32[b3:]``, times ``albedo[i:i+4]``
+    (C-contiguous ``(V, 3)`` float32 or float64) unless ``albedo`` is None."""
+    if not _check(W) or out.dtype != types.float32 or tab32.dtype != types.float32:
+        return None
+    sig = types.void(out, W, tab32, albedo, i, b0, b1, b2, b3)
+
+    def codegen(context, builder, signature, args):
+        ch = []
+        for r in range(4):
+            ch += _chains32(builder, context, signature, args, r)
+        sums = [_reduce4(builder, *ch[4 * g:4 * g + 4]) for g in range(3)]        # memory order
+        _finish32(context, builder, signature, args, sums, 12)
+        return context.get_dummy_value()
+
+    return sig, codegen
+
+
+@intrinsic
+def _one8f(typingctx, out, W, tab32, albedo, i, b0):
+    """Row ``i`` alone (1-3 rows left after the fours): the same operations as :func:`_quad8f`."""
+    if not _check(W) or out.dtype != types.float32 or tab32.dtype != types.float32:
+        return None
+    sig = types.void(out, W, tab32, albedo, i, b0)
+
+    def codegen(context, builder, signature, args):
+        a = _chains32(builder, context, signature, args, 0)
+        s = _reduce4(builder, a[0], a[1], a[2], a[2])
+        _finish32(context, builder, signature, args, [s], 3)
+        return context.get_dummy_value()
+
+    return sig, codegen
+
+
+@njit(cache=True, nogil=True, boundscheck=False)
+def _rows8f(ids, W, tab32, albedo, out):
+    n = ids.shape[0]
+    n4 = n - n % 4
+    for p in range(0, n4, 4):
+        _quad8f(out, W, tab32, albedo, p, np.int64(ids[p]) * RECORD32, np.int64(ids[p + 1]) * RECORD32,
+                np.int64(ids[p + 2]) * RECORD32, np.int64(ids[p + 3]) * RECORD32)
+    for p in range(n4, n):
+        _one8f(out, W, tab32, albedo, p, np.int64(ids[p]) * RECORD32)
+
+
+@njit(cache=True, nogil=True, boundscheck=False)
+def diffuse_rows8_f32(ids, W, tab32, albedo, use_albedo, out, start, stop):
+    """:func:`diffuse_rows8` in single precision (see the section comment): ``tab32`` the flat
+    :func:`fill_row_table32` table, ``out (V, 3)`` float32, C-contiguous."""
+    if use_albedo:
+        _rows8f(ids[start:stop], W[start:stop], tab32, albedo[start:stop], out[start:stop])
+    else:
+        _rows8f(ids[start:stop], W[start:stop], tab32, None, out[start:stop])

@@ -31,12 +31,23 @@ __all__ = ["SHRelighter"]
 
 
 class SHRelighter(Relighter):
-    """:class:`~prtkit.relight.Relighter` of an SH bundle (its parameters and attributes)."""
+    """:class:`~prtkit.relight.Relighter` of an SH bundle (its parameters and attributes).
+
+    ``precision`` : {"float64", "float32"}
+        ``"float32"`` (opt-in; compiled diffuse CPCA bundles with P = 8 components): a frame
+        written into a float32 ``out=`` takes the single-precision row pass
+        (:func:`prtkit.relight.row_order.diffuse_rows8_f32`: 4-lane float32 sums of the float64
+        table rounded once to float32), within ``7 u |albedo| sum_j |w_j E_j|`` (u = 2^-24, the
+        sum over the row's table terms; 8 u with a float64 albedo) of the default frame's float32
+        output, the same bytes on 1 and 2 threads.  Every other frame (no ``out``, a float64
+        ``out``, :meth:`frame_terms`, a sun) is the float64 one.  The default ``"float64"``: the
+        float64 sums, rounded once to ``out``'s dtype.
+    """
 
     def __init__(self, bundle, use_compressed: bool | None = None, *, view_dirs=None, camera_position=None,
                  brdf=None, exponent=None, roughness=None, specular=None, diffuse=None, kernel: str = "numba",
                  fixed_view: bool = False, weights: str = "float32", threads: int | None = None,
-                 light_terms: int | None = None, glossy_form: str | None = None):
+                 light_terms: int | None = None, glossy_form: str | None = None, precision: str = "float64"):
         if light_terms is not None:
             raise InputError("light_terms applies to wavelet (cube-map) bundles; this is an SH bundle")
         if kernel not in ("numba", "numpy"):
@@ -66,6 +77,15 @@ class SHRelighter(Relighter):
             raise InputError(f"threads must be None, 1 or 2, got {threads!r}")
         self.threads = frame_threads(bundle.n_rows, threads, bundle.kind)
         self.weights_dtype = weights
+        # precision="float32" (opt-in): frames written into a float32 out= take the single-precision
+        # row pass (prtkit.relight.row_order.diffuse_rows8_f32); every other frame is the float64 one
+        if precision not in ("float64", "float32"):
+            raise InputError(f"precision must be 'float64' or 'float32', got {precision!r}")
+        if precision == "float32" and not (bundle.kind == "diffuse" and self.use_compressed and kernel == "numba"
+                                           and bundle.is_compressed and bundle.arrays["cpca_weights"].shape[1] == 8):
+            raise InputError("precision='float32' applies to compiled diffuse CPCA frames with 8 components "
+                             "(the row-order frame); use the default precision='float64'")
+        self.precision = precision
         self.brdf = None
         self.lobes = None         # per-row glTF lobes (prtkit.relight.glossy.material_lobes), else None
         if self.kind == "glossy":
@@ -208,7 +228,10 @@ class SHRelighter(Relighter):
                 raise InputError("view_dirs / camera_position apply to glossy bundles only; this bundle is diffuse")
             alb = self._albedo32 if fused else None
             if self.use_compressed and self.kernel == "numba":
-                res = diffuse_frame(self._A, l, self._stream, alb, threads=self.threads, out=out, rows=self._rows)
+                single = (self.precision == "float32" and out is not None and out.dtype == np.float32
+                          and self._stream.layout == "rows")
+                res = diffuse_frame(self._A, l, self._stream, alb, threads=self.threads, out=out, rows=self._rows,
+                                    precision="float32" if single else "float64")
             elif self.use_compressed:
                 E = diffuse_table(self._A, l)
                 res = diffuse_cpca(self._cluster, self._weights, E, self.albedo if fused else None,

@@ -11,8 +11,9 @@ which equals ``T @ l`` of the pixel basis exactly when nothing is dropped (ortho
 :mod:`prtkit.wavelet.weights`; rows and lighting must share ``area``).  The caller multiplies by the albedo.
 
 Kernel.  Rows are visited in storage order; each stored coefficient costs one gather from the
-lighting table, kept channel-major (one channel of ``6 N^2`` float32 is 24 KB at N = 32: it stays
-in the first-level cache) and one multiply-add per channel, accumulated in float32 in four
+lighting table and one multiply-add per channel: for RGB rows the table is kept channel-major
+(one channel of ``6 N^2`` float32 is 24 KB at N = 32: it stays in the first-level cache); a grey
+row lit in three colours is walked once, its entries gathering 16-byte (r, g, b, 0) records, accumulated in float32 in four
 partial sums of fixed assignment (entry i of a row to sum i mod 4); the per-row scale is applied
 once at the end.  This row-major order streams the transfer once and writes each output once;
 the paper's alternative, walking the lighting's non-zero terms down the columns of a CSC matrix,
@@ -80,12 +81,16 @@ def exit_radiance(rows: WaveletRows, light: WaveletLight, *, threads: int | None
     if threads is not None and (isinstance(threads, bool) or not isinstance(threads, (int, np.integer)) or threads < 1):
         raise InputError(f"threads must be a positive integer, got {threads!r}")
     parallel = rows.n_rows >= PARALLEL_ROWS if threads is None else threads >= 2
-    Lt = np.ascontiguousarray(light.coeffs.T)           # (3, n) float32: one channel is 24 KB at N = 32
     if rows.channels == 1:
+        # (n, 4) float32 records, the fourth lane padding: one row's three colours in one walk
+        L4 = np.zeros((light.coeffs.shape[0], 4), np.float32)
+        L4[:, :3] = light.coeffs
         k = _rows_mono_par if parallel else _rows_mono
+        k(rows.indptr, rows.indices, rows.values, rows.scales, L4, out)
     else:
+        Lt = np.ascontiguousarray(light.coeffs.T)       # (3, n) float32: one channel is 24 KB at N = 32
         k = _rows_rgb_par if parallel else _rows_rgb
-    k(rows.indptr, rows.indices, rows.values, rows.scales, Lt, out)
+        k(rows.indptr, rows.indices, rows.values, rows.scales, Lt, out)
     return out
 
 
@@ -134,10 +139,55 @@ def _dot4(indptr, indices, values, Lc, r):
 
 
 @numba.njit(cache=True, nogil=True, inline="always")
-def _mono_row(indptr, indices, values, scales, Lt, out, s):
+def _mono_row(indptr, indices, values, scales, L4, out, s):
+    # One row lit in three colours, in one walk over its entries: each entry's index and value
+    # are read once and its three lighting values come from one 16-byte record of L4 (n, 4)
+    # (channel-major tables would gather from three 24 KB arrays, more than the first-level
+    # cache holds together, in three walks).  Per channel the sums are exactly _dot4's: entry i
+    # into partial sum i mod 4, combined as (s0 + s1) + (s2 + s3), so the same bits.
+    r0 = g0 = b0 = np.float32(0.0)
+    r1 = g1 = b1 = np.float32(0.0)
+    r2 = g2 = b2 = np.float32(0.0)
+    r3 = g3 = b3 = np.float32(0.0)
+    a, e = indptr[s], indptr[s + 1]
+    i = a
+    while i + 4 <= e:
+        q, j = np.float32(values[i]), indices[i]
+        r0 += q * L4[j, 0]
+        g0 += q * L4[j, 1]
+        b0 += q * L4[j, 2]
+        q, j = np.float32(values[i + 1]), indices[i + 1]
+        r1 += q * L4[j, 0]
+        g1 += q * L4[j, 1]
+        b1 += q * L4[j, 2]
+        q, j = np.float32(values[i + 2]), indices[i + 2]
+        r2 += q * L4[j, 0]
+        g2 += q * L4[j, 1]
+        b2 += q * L4[j, 2]
+        q, j = np.float32(values[i + 3]), indices[i + 3]
+        r3 += q * L4[j, 0]
+        g3 += q * L4[j, 1]
+        b3 += q * L4[j, 2]
+        i += 4
+    if i < e:
+        q, j = np.float32(values[i]), indices[i]
+        r0 += q * L4[j, 0]
+        g0 += q * L4[j, 1]
+        b0 += q * L4[j, 2]
+    if i + 1 < e:
+        q, j = np.float32(values[i + 1]), indices[i + 1]
+        r1 += q * L4[j, 0]
+        g1 += q * L4[j, 1]
+        b1 += q * L4[j, 2]
+    if i + 2 < e:
+        q, j = np.float32(values[i + 2]), indices[i + 2]
+        r2 += q * L4[j, 0]
+        g2 += q * L4[j, 1]
+        b2 += q * L4[j, 2]
     sc = scales[s]
-    for c in range(3):
-        out[s, c] = _dot4(indptr, indices, values, Lt[c], s) * sc
+    out[s, 0] = ((r0 + r1) + (r2 + r3)) * sc
+    out[s, 1] = ((g0 + g1) + (g2 + g3)) * sc
+    out[s, 2] = ((b0 + b1) + (b2 + b3)) * sc
 
 
 @numba.njit(cache=True, nogil=True, inline="always")
