@@ -149,16 +149,23 @@ def _trilinear(x, lo, sp, n, valid, coeffs, pos, depth, res, start, cand, cpts, 
 
 
 @njit(cache=True, nogil=True, boundscheck=False, fastmath={"contract"}, inline="always")
-def _corner_weights(x, p, lo, sp, n, valid, pos, depth, res, i0, t, rows, w):
-    """The 8 corner probes of point p: fills ``rows (8,)`` int64 and ``w (8,)`` float64 (0 for an
-    invalid probe; times the Chebyshev visibility when res > 0), ``i0 (3,)``, ``t (3,)`` scratch.
-    Returns the sum of the weights (<= 0: every corner with a weight is invalid)."""
+def _cell(x, p, lo, sp, n, i0, t):
+    """Point p's lattice cell ``i0 (3,)`` int64 (its lowest corner, clamped to the grid) and its
+    fractional position ``t (3,)`` in it (0 on an axis of one probe)."""
     for a in range(3):
         g = (x[p, a] - lo[a]) / sp[a] if sp[a] > 0 else 0.0
         g = min(max(g, 0.0), n[a] - 1.0)
         i = min(np.int64(np.floor(g)), max(n[a] - 2, 0))
         i0[a] = i
         t[a] = g - i
+
+
+@njit(cache=True, nogil=True, boundscheck=False, fastmath={"contract"}, inline="always")
+def _corner_weights(x, p, lo, sp, n, valid, pos, depth, res, i0, t, rows, w):
+    """The 8 corner probes of point p: fills ``rows (8,)`` int64 and ``w (8,)`` float64 (0 for an
+    invalid probe; times the Chebyshev visibility when res > 0), ``i0 (3,)``, ``t (3,)`` scratch.
+    Returns the sum of the weights (<= 0: every corner with a weight is invalid)."""
+    _cell(x, p, lo, sp, n, i0, t)
     W = 0.0
     for k in range(8):
         c0, c1, c2 = (k >> 2) & 1, (k >> 1) & 1, k & 1
@@ -179,12 +186,7 @@ def _plain_corner_weights(x, p, lo, sp, n, valid, i0, t, rows, w):
     bytes: the corners' rows are the cell's base row plus fixed strides (0 on an axis of one
     probe, where ``min(i + 1, n - 1) = i``), each weight the same product ``(w_x w_y) w_z`` of
     the per-axis factors, and no visibility branch in the corner loop."""
-    for a in range(3):
-        g = (x[p, a] - lo[a]) / sp[a] if sp[a] > 0 else 0.0
-        g = min(max(g, 0.0), n[a] - 1.0)
-        i = min(np.int64(np.floor(g)), max(n[a] - 2, 0))
-        i0[a] = i
-        t[a] = g - i
+    _cell(x, p, lo, sp, n, i0, t)
     s0 = n[1] * n[2] if n[0] > 1 else 0
     s1 = n[2] if n[1] > 1 else 0
     s2 = 1 if n[2] > 1 else 0
